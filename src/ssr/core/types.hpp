@@ -1,0 +1,41 @@
+#pragma once
+// The types a robot (real or simulated) and a planner exchange. Both sides include this file;
+// neither side's internals leak through it.
+#include <string>
+#include <vector>
+
+#include "ssr/core/geometry.hpp"
+
+namespace ssr {
+
+/// One object detection as an RGB-D detector would report it: no instance id, no box.
+struct Detection {
+  std::string category;   ///< lower_snake_case label, possibly wrong (detector confusion)
+  double confidence = 0;  ///< in [0, 1]
+  Vec3 position;          ///< world-frame centroid of the pixels' 3D points
+  int pixel_count = 0;    ///< number of depth pixels supporting the detection
+};
+
+/// What the planner sees each control cycle.
+struct Observation {
+  double time = 0;         ///< seconds since the episode started
+  Pose2 pose;              ///< robot pose from localization (lidar SLAM on a real robot)
+  Vec3 lidar_origin;       ///< world-frame position of the lidar when the scan was taken
+  PointCloud lidar_world;  ///< lidar returns in the world frame
+  std::vector<Detection> detections;
+};
+
+/// What the planner asks the robot to do.
+struct Command {
+  std::vector<Vec2> path;  ///< waypoints in the world frame, first one nearest the robot
+  bool stop = false;       ///< the planner believes it has reached the goal (or gives up)
+  std::string reason;      ///< short human-readable reason for this decision
+};
+
+/// A parsed navigation goal.
+struct Goal {
+  std::string category;         ///< canonical lower_snake_case category, e.g. "fire_extinguisher"
+  std::string raw_instruction;  ///< what the person said
+};
+
+}  // namespace ssr

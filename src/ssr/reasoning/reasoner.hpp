@@ -1,0 +1,81 @@
+#pragma once
+// Semantic reasoning front door (paper §III-A/B): instruction parsing and target relevance,
+// backed by a named backend ("kb" embedded default, "openai" any OpenAI-compatible server),
+// with TTL-LRU caches in front. Thread-safe: one Reasoner may serve many episodes at once.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ssr/core/types.hpp"
+
+namespace ssr::reasoning {
+
+/// Relevance of one detected label to the target. `score` is absent for meaningless labels
+/// (wall, floor, thing, ...), which the planner must ignore.
+struct Relevance {
+  std::string label;
+  std::optional<double> score;  ///< in [0, 1]; the target itself scores 1
+  std::string reason;           ///< short explanation (level that decided it)
+};
+
+struct ReasoningStats {
+  std::int64_t parse_calls = 0;
+  std::int64_t relevance_queries = 0;   ///< labels asked about
+  std::int64_t cache_hits = 0;
+  std::int64_t cache_misses = 0;
+  std::int64_t meaningless_filtered = 0;
+  std::int64_t llm_requests = 0;        ///< HTTP requests sent
+  std::int64_t llm_failures = 0;        ///< requests that failed or answered garbage
+  std::int64_t fallbacks = 0;           ///< queries answered by `kb` because the LLM failed
+  std::int64_t prompt_tokens = 0;
+  std::int64_t completion_tokens = 0;
+  double llm_latency_ms = 0;            ///< total
+};
+
+/// Free text -> canonical goal category. Throws ssr::Error when no known object is named, with
+/// the closest suggestions.
+class InstructionParser {
+ public:
+  virtual ~InstructionParser() = default;
+  virtual Goal parse(std::string_view instruction) = 0;
+};
+
+/// (target, labels) -> one Relevance per label, in the same order.
+class RelevanceScorer {
+ public:
+  virtual ~RelevanceScorer() = default;
+  virtual std::vector<Relevance> score(std::string_view target, const std::vector<std::string>& labels) = 0;
+};
+
+struct ReasoningOptions {
+  std::string backend = "kb";             ///< "kb" or "openai"
+  std::string llm_url = "http://127.0.0.1:8080/v1";  ///< base URL; /chat/completions is appended
+  std::string llm_model = "default";
+  double temperature = 0.1;
+  double connect_timeout_s = 2.0;
+  double total_timeout_s = 20.0;
+  int max_retries = 2;                    ///< per request, with exponential backoff
+  std::size_t cache_capacity = 4096;      ///< entries per cache (parsing, relevance)
+  double cache_ttl_hours = 24.0;          ///< paper: 24 h timeliness
+  std::string cache_file;                 ///< persistent JSONL cache; empty = memory only
+};
+
+class Reasoner {
+ public:
+  virtual ~Reasoner() = default;
+  virtual Goal parse(std::string_view instruction) = 0;
+  virtual std::vector<Relevance> relevance(std::string_view target, const std::vector<std::string>& labels) = 0;
+  /// True for labels with no navigational meaning (wall, floor, object, ...).
+  virtual bool is_meaningless(std::string_view label) const = 0;
+  /// Canonical categories the backend knows (for suggestions and validation).
+  virtual std::vector<std::string> known_categories() const = 0;
+  virtual ReasoningStats stats() const = 0;
+};
+
+/// Builds a reasoner; throws ssr::Error on an unknown backend or invalid options.
+std::shared_ptr<Reasoner> make_reasoner(const ReasoningOptions& options = {});
+
+}  // namespace ssr::reasoning

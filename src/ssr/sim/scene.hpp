@@ -1,0 +1,57 @@
+#pragma once
+// A simulated building: the ground truth the simulator renders sensors from and scores against.
+// Planner code never sees this type. Format: docs/scene-format.md ("ssr-scene/1").
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ssr/core/geometry.hpp"
+
+namespace ssr::sim {
+
+struct Room {
+  std::string id;
+  std::string type;            ///< lower_snake_case room type, e.g. "living_room"
+  std::vector<Vec2> polygon;   ///< simple polygon, either orientation
+};
+
+struct Wall {
+  Vec2 a;
+  Vec2 b;
+  double thickness = 0.12;
+};
+
+struct Door {
+  Vec2 a;
+  Vec2 b;
+  std::vector<std::string> rooms;  ///< ids of the (usually two) rooms it connects
+};
+
+struct Object {
+  std::string id;
+  std::string category;  ///< lower_snake_case
+  Vec3 center;           ///< centre of the box
+  Vec3 size;             ///< full extent along the object's own x, y and z
+  double yaw = 0;        ///< rotation about z, radians
+  std::string room;      ///< id of the room it stands in
+};
+
+struct Scene {
+  std::string name;
+  double wall_height = 2.6;
+  std::vector<Room> rooms;
+  std::vector<Wall> walls;
+  std::vector<Door> doors;
+  std::vector<Object> objects;
+};
+
+/// Parses and validates a scene document; `source` names it in errors. Throws ssr::Error
+/// "source: json.path: problem" on any invalid input.
+Scene parse_scene(std::string_view json_text, const std::string& source);
+/// Reads and validates a scene file.
+Scene load_scene(const std::filesystem::path& path);
+/// Serialises a scene in the canonical ssr-scene/1 form (stable key order, fixed precision).
+std::string scene_to_json(const Scene& scene);
+
+}  // namespace ssr::sim

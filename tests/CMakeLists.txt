@@ -1,0 +1,37 @@
+# One GoogleTest executable per module: tests/<module>/*_test.cpp -> ssr_<module>_tests.
+include(GoogleTest)
+
+function(ssr_test_suite module)
+  cmake_parse_arguments(T "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(ssr_${module}_tests ${srcs})
+  target_link_libraries(ssr_${module}_tests PRIVATE ${T_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_include_directories(ssr_${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(ssr_${module}_tests PRIVATE
+    SSR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SSR_CLI_PATH="$<TARGET_FILE:ssrzson>")
+  ssr_warnings(ssr_${module}_tests)
+  gtest_discover_tests(ssr_${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+endfunction()
+
+ssr_test_suite(core DEPS ssr_core)
+ssr_test_suite(mapping DEPS ssr_mapping)
+ssr_test_suite(reasoning DEPS ssr_reasoning)
+ssr_test_suite(planning DEPS ssr_planning)
+ssr_test_suite(sim DEPS ssr_sim)
+ssr_test_suite(eval DEPS ssr_eval)
+ssr_test_suite(cli DEPS ssr_eval)
+if(TARGET ssr_cli_tests)
+  add_dependencies(ssr_cli_tests ssrzson)
+endif()
+
+# The planner side must link without the simulator or eval (DESIGN.md §1): this executable links
+# ssr_planning alone, so any reference into sim/eval fails the build.
+add_executable(planning_boundary_check ${CMAKE_CURRENT_SOURCE_DIR}/boundary/planning_boundary_check.cpp)
+target_link_libraries(planning_boundary_check PRIVATE ssr_planning)
+ssr_warnings(planning_boundary_check)
+add_test(NAME boundary.planning_links_without_sim COMMAND planning_boundary_check)
+add_test(NAME boundary.includes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/boundary/check_includes.sh ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Fails if planner-side code includes the simulator or eval, or if planner-side code or the
+# knowledge base mentions the generator's priors (DESIGN.md §1, §7).
+set -u
+root=${1:?source dir}
+status=0
+leaks=$(grep -rnE '#include *"ssr/(sim|eval)/' "$root"/src/ssr/{core,mapping,reasoning,planning} 2>/dev/null)
+if [[ -n "$leaks" ]]; then echo "planner side includes sim/eval:"; echo "$leaks"; status=1; fi
+kb=$(grep -rnE 'data/generator|generator/priors' "$root"/src/ssr/{core,mapping,reasoning,planning} "$root"/data/knowledge 2>/dev/null)
+if [[ -n "$kb" ]]; then echo "planner side refers to generator priors:"; echo "$kb"; status=1; fi
+[[ $status -eq 0 ]] && echo "boundaries hold: planner side includes no sim/eval header and no generator data"
+exit $status
