@@ -2,6 +2,8 @@
 .PHONY: deps deps-dev build demo test test-asan bench format clean
 
 JOBS ?= $(shell nproc)
+# Lets ccache reuse objects across clones in different folders (CI builds a fresh clone).
+export CCACHE_BASEDIR := $(CURDIR)
 DEMO_OUT ?= demo-out
 
 deps:

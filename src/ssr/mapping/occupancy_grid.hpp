@@ -3,8 +3,26 @@
 // Cells are unknown / free / occupied; the grid grows as the robot explores (no bounds are given
 // by the simulator). Obstacles come from points in a height band above the floor; traversability
 // is free space minus an inflation of the robot radius around occupied cells.
+//
+// Cell indices are world-stable: cell (i, j) covers [i*res, (i+1)*res) x [j*res, (j+1)*res), so an
+// index never changes when the grid grows. Growth reallocates the storage in chunks (amortised).
+//
+// Scan integration (see occupancy_grid.cpp for the full rules):
+//  - each point is classified by height: below the band (floor return), in the band (obstacle),
+//    above the band (ceiling / top of a high wall);
+//  - returns beyond max_range are truncated to max_range: the ray clears up to there, no hit;
+//  - the projected ray clears only where the 3D ray is at or below floor_z + obstacle_max_z (a ray
+//    that has risen above the robot's height says nothing about obstacles below it);
+//  - a cell gets at most one update per scan and hits win over misses within a scan, so the result
+//    does not depend on the order of the points;
+//  - occupancy is integer evidence with clamping (hit_evidence / miss_evidence): one hit makes a cell
+//    occupied at once, a confirmed wall needs several scans of contradicting rays to disappear;
+//  - a miss only counts against an occupied cell if the ray crosses that cell within
+//    clear_height_tolerance of the heights at which the cell was hit, so rays passing over or under
+//    a table do not erase the table.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "ssr/core/geometry.hpp"
@@ -18,9 +36,21 @@ struct OccupancyOptions {
   double floor_z = 0.0;          ///< height of the floor in the world frame
   double obstacle_min_z = 0.08;  ///< points higher than floor_z + this are obstacles ...
   double obstacle_max_z = 1.2;   ///< ... up to floor_z + this (the robot's height)
-  double max_range = 20.0;       ///< returns farther than this are not integrated
+  double max_range = 20.0;       ///< returns farther than this are truncated (clear, no hit)
   double robot_radius = 0.18;    ///< inflation radius for traversability
+  /// Added to robot_radius for inflation: a hit can lie anywhere in its cell, so distances between
+  /// cell centres underestimate clearance by up to half a cell diagonal.
+  double inflation_margin = 0.05;
+  int hit_evidence = 3;   ///< evidence added by a scan that hits a cell (occupied when evidence > 0)
+  int miss_evidence = 1;  ///< evidence removed by a scan whose rays cross a cell without hitting it
+  int max_evidence = 6;   ///< upper clamp: a confirmed wall needs max_evidence miss scans to vanish
+  int min_evidence = -2;  ///< lower clamp: keep > -hit_evidence so one hit on free space is an obstacle
+  /// A miss lowers an occupied cell's evidence only if the ray crosses the cell within this distance
+  /// of the height range at which the cell was hit.
+  double clear_height_tolerance = 0.1;
   bool is_valid(std::string* error) const;
+  /// Inflation radius in metres (robot_radius + inflation_margin).
+  double inflation_radius() const { return robot_radius + inflation_margin; }
 };
 
 struct FrontierCluster {
@@ -28,14 +58,30 @@ struct FrontierCluster {
   Vec2 centroid;
 };
 
+/// What one call to integrate() did (for stats and tests).
+struct ScanUpdateStats {
+  std::size_t points = 0;          ///< points given
+  std::size_t rejected = 0;        ///< non-finite points, skipped
+  std::size_t hits = 0;            ///< points in the obstacle band within max_range
+  std::size_t floor_returns = 0;   ///< points below the band
+  std::size_t high_returns = 0;    ///< points above the band
+  std::size_t truncated = 0;       ///< points beyond max_range (cleared up to max_range)
+  std::size_t cells_touched = 0;   ///< distinct cells updated
+  std::size_t cells_changed = 0;   ///< cells whose state changed
+};
+
 class OccupancyGrid {
  public:
+  /// Throws ssr::Error if the options are invalid.
   explicit OccupancyGrid(OccupancyOptions options = {});
 
-  /// Integrates one lidar scan taken from `sensor_origin` (world frame).
-  void integrate(const Vec3& sensor_origin, const PointCloud& points_world);
+  /// Integrates one lidar scan taken from `sensor_origin` (world frame). Non-finite points are
+  /// skipped (counted in the result); a non-finite origin throws ssr::Error.
+  ScanUpdateStats integrate(const Vec3& sensor_origin, const PointCloud& points_world);
   /// Marks the robot's footprint free (a robot stands on free floor).
   void mark_free_disc(const Vec2& center, double radius);
+  /// Sets one cell's state directly (evidence set to the clamp of that state; for tests and priors).
+  void set_cell(const CellIndex& c, CellState s);
 
   const OccupancyOptions& options() const { return options_; }
   double resolution() const { return options_.resolution; }
@@ -43,32 +89,57 @@ class OccupancyGrid {
   Vec2 to_world(const CellIndex& c) const;  ///< cell centre
   bool contains(const CellIndex& c) const;
   CellState state(const CellIndex& c) const;  ///< kUnknown outside the grid
-  /// Known free and farther than robot_radius from every occupied cell.
+  /// Known free and farther than inflation_radius() from every occupied cell centre. O(1).
   bool is_traversable(const CellIndex& c) const;
+  /// No occupied cell within inflation_radius() (whatever the cell's own state). O(1).
+  bool is_clear_of_obstacles(const CellIndex& c) const;
   /// Free cell with at least one unknown 4-neighbour.
   bool is_frontier(const CellIndex& c) const;
 
   CellIndex min_index() const { return min_; }   ///< inclusive bounds of the allocated grid
   CellIndex max_index() const { return max_; }
+  int width() const { return max_.x - min_.x + 1; }
+  int height() const { return max_.y - min_.y + 1; }
   std::vector<CellIndex> frontier_cells() const;
-  /// 8-connected clusters of frontier cells with at least `min_size` cells.
+  /// 8-connected clusters of frontier cells with at least `min_size` cells, in a deterministic
+  /// order (by the first cell in row-major order).
   std::vector<FrontierCluster> frontier_clusters(std::size_t min_size = 3) const;
-  std::size_t known_cell_count() const;
+  std::size_t known_cell_count() const { return known_cells_; }
+  std::size_t occupied_cell_count() const { return occupied_cells_; }
   /// Increments whenever a cell changes state (lets callers skip recomputation).
   std::uint64_t revision() const { return revision_; }
 
+  /// Row-major offset of a contained cell (for search code that keeps per-cell arrays).
+  std::size_t offset(const CellIndex& c) const {
+    return static_cast<std::size_t>(c.y - min_.y) * static_cast<std::size_t>(width()) +
+           static_cast<std::size_t>(c.x - min_.x);
+  }
+
  private:
-  // Implementation detail of the mapping module.
-  std::size_t offset(const CellIndex& c) const;
-  void grow_to_include(const CellIndex& c);
-  void set_state(const CellIndex& c, CellState s);
-  void update_inflation_around(const CellIndex& c);
+  void grow_to_include(const CellIndex& lo, const CellIndex& hi);
+  void set_state(std::size_t off, const CellIndex& c, CellState s);
+  void update_inflation_around(const CellIndex& c, int delta);
+  void touch_hit(const CellIndex& c, double z);
+  void touch_miss(const CellIndex& c, double z_lo, double z_hi);
+  void apply_scan(ScanUpdateStats& stats);
+  double height_quantum() const;
 
   OccupancyOptions options_;
   CellIndex min_{0, 0};
   CellIndex max_{-1, -1};
   std::vector<CellState> cells_;
+  std::vector<std::int8_t> evidence_;
+  std::vector<std::uint8_t> hit_z_lo_;  ///< quantised height range of hits (occupied cells only)
+  std::vector<std::uint8_t> hit_z_hi_;
   std::vector<std::uint16_t> occupied_neighbours_;  ///< occupied cells within the inflation radius
+  std::vector<std::uint32_t> scan_stamp_;  ///< scan id of the last update (one update per scan)
+  std::vector<std::uint32_t> touched_;     ///< offsets touched by the current scan (reused)
+  std::vector<std::uint8_t> scan_flags_;   ///< per-cell flags for the current scan
+  std::vector<CellIndex> inflation_disc_;  ///< offsets within the inflation radius
+  int inflation_cells_ = 0;                ///< inflation radius rounded up to cells
+  std::uint32_t scan_id_ = 0;
+  std::size_t known_cells_ = 0;
+  std::size_t occupied_cells_ = 0;
   std::uint64_t revision_ = 0;
 };
 

@@ -41,6 +41,9 @@ class InstructionParser {
  public:
   virtual ~InstructionParser() = default;
   virtual Goal parse(std::string_view instruction) = 0;
+  /// Canonical categories this parser can return; empty when it cannot say. The openai backend
+  /// lists them in its prompt and only accepts an LLM answer from this list.
+  virtual std::vector<std::string> known_categories() const { return {}; }
 };
 
 /// (target, labels) -> one Relevance per label, in the same order.
@@ -61,6 +64,14 @@ struct ReasoningOptions {
   std::size_t cache_capacity = 4096;      ///< entries per cache (parsing, relevance)
   double cache_ttl_hours = 24.0;          ///< paper: 24 h timeliness
   std::string cache_file;                 ///< persistent JSONL cache; empty = memory only
+  std::string knowledge_dir;              ///< kb: load data/knowledge-style *.yaml from here; empty = embedded
+  // openai backend only (see docs/llm-backend.md):
+  std::string api_key_env = "OPENAI_API_KEY";  ///< env variable holding the Bearer key; unset = no key
+  std::size_t max_labels_per_request = 8;  ///< labels batched into one relevance request
+  double retry_backoff_s = 0.25;          ///< first retry delay; doubles per retry
+  bool json_mode = true;                  ///< send response_format {"type":"json_object"}
+  int breaker_failures = 3;               ///< consecutive transport failures that open the breaker ...
+  double breaker_cooldown_s = 30.0;       ///< ... which then skips the LLM (uses the fallback) this long
 };
 
 class Reasoner {

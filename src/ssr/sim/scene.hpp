@@ -54,4 +54,17 @@ Scene load_scene(const std::filesystem::path& path);
 /// Serialises a scene in the canonical ssr-scene/1 form (stable key order, fixed precision).
 std::string scene_to_json(const Scene& scene);
 
+/// Checks the values of an in-memory scene: everything parse_scene checks beyond the JSON shape
+/// (positive sizes, known room references, unique ids, simple polygons, ...). Throws ssr::Error
+/// "source: json.path: problem" at the first problem. parse_scene calls it; so can a generator.
+void validate_scene(const Scene& scene, const std::string& source);
+
+/// Every number in a canonical scene file is rounded to this step (metres / radians).
+inline constexpr double kScenePrecision = 1e-4;
+/// Rounds to kScenePrecision, the value a scene file written by scene_to_json holds.
+double round_scene_number(double value);
+/// The canonical text of a number: rounded to kScenePrecision, no exponent, no trailing zeros,
+/// independent of locale ("-0.2", "3", "0.0001"). |value| must be below 1e12.
+std::string format_scene_number(double value);
+
 }  // namespace ssr::sim

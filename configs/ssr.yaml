@@ -1,0 +1,68 @@
+# SSR-ZSON planner (`--planner ssr`; `tare` = the same with semantics off).
+# Every key is optional (defaults = the values below); unknown keys are errors.
+# Override any key from the command line: --set lambda2=0, --set occupancy.robot_radius=0.2
+# Symbols refer to shared/paper/ssr-zson.tex; docs/planner.md explains each reading.
+
+# --- ablation switches ---
+use_semantics: true          # semantic terms on (off = geometric TARE-style explorer: λ2 and S̄_v unused)
+use_coverage_memory: true    # coverage memory (§III-D): regions left with cov >= τ become worthless
+use_two_phase_search: true   # phase-one strong-association search before the Gaussian search
+
+# --- control cycle ---
+replan_period_s: 0.5         # new plan at most every this many seconds of observation time
+
+# --- viewpoint level (§III-C) ---
+local_horizon_size: 10.0     # side of the square local horizon around the robot [m] (TARE: 30 indoor, 6 Matterport-scale)
+viewpoint_samples: 120       # random viewpoint candidates per cycle in traversable known-free cells
+lambda1: 1.0                 # λ1: weight of S_cov (normalised to [0, 1])
+lambda2: 1.0                 # λ2: weight of S_sem-density (normalised to [0, 1])
+sensor_range: 4.0            # range of the 2D visibility rays that count S_cov = N_unobserved(v) [m]
+coverage_rays: 120           # number of rays cast around each viewpoint for S_cov
+unknown_depth: 1.0           # a ray counts unknown cells for at most this far into unknown space [m]
+semantic_radius: 1.5         # r: radius of the (infinitely tall) semantic-density cylinder [m]
+semantic_saturation: 8.0     # S_sem-density normaliser: this many effective semantic points score 1
+screening_threshold: 0.05    # stage-1 screening: drop candidates with S_viewpoint below this
+min_marginal_score: 0.05     # stage-2 greedy coverage: stop when a pick adds less than this
+max_final_viewpoints: 12     # stage-2: at most this many final viewpoints
+
+# --- local tour ---
+tsp_time_budget_ms: 5.0      # wall-time cap on the 2-opt / Or-opt improvement of the local tour
+tsp_max_iterations: 2000     # cap on improvement passes
+waypoint_spacing: 0.5        # Command.path keeps a waypoint at least every this many metres
+viewpoint_reached: 0.5       # a viewpoint this close to the robot counts as visited [m]
+
+# --- region level (§III-C) ---
+subregion_size: 4.0          # side of one square sub-region C_i [m]
+r_xy: 2.0                    # r_xy: Gaussian neighbourhood radius of a viewpoint; σ = (√2/2)·r_xy
+phase_one_threshold: 0.8     # phase one: a point inside the region's circumcircle stronger than this decides at once
+activation_threshold: 0.05   # S̄_C above this activates C_i (joins the to-explore list)
+region_switch_margin: 0.2    # hysteresis: switch target region only if another scores this fraction higher
+global_samples_per_region: 4 # viewpoints sampled per region outside the local horizon (TARE's global layer)
+global_regions_per_cycle: 8  # regions outside the horizon re-scored per cycle (round robin)
+
+# --- semantic cloud (§III-B) ---
+semantic_alpha: 1.0          # α: dynamic relevance parameter in max(α·S_s, I_target)
+min_relevance: 0.05          # I_target: minimum relevance of a semantic point (never zero)
+
+# --- coverage memory (§III-D) ---
+coverage_cells: 8            # N: every sub-region has N×N coverage cells
+fov_radius: 3.0              # R: radius of the planar FOV sector [m]
+fov_angle_deg: 87.0          # α: opening angle of the FOV sector [deg] (RealSense D435i)
+coverage_tau: 0.7            # τ: cov = |S_seen| / N² >= τ when leaving -> worthless
+heading_min_displacement: 0.05  # heading h_t from the last two positions; below this displacement reuse the previous one [m]
+
+# --- goal confirmation and approach ---
+confirm_confidence: 0.5      # c_min: a target detection counts if its confidence is at least this
+confirm_sightings: 2         # k: confident sightings (cycles) of one object needed to confirm it
+confirm_cluster_radius: 1.0  # sightings within this distance are the same object [m]
+approach_distance: 0.8       # go to a traversable cell within this distance of the object [m] (success: 1.0)
+stop_distance: 0.8           # stop once within this distance of the object [m]
+
+# --- the planner's occupancy map ---
+occupancy:
+  resolution: 0.1            # metres per cell
+  floor_z: 0.0               # floor height in the world frame
+  obstacle_min_z: 0.08       # points above floor_z + this are obstacles ...
+  obstacle_max_z: 1.2        # ... up to floor_z + this
+  max_range: 20.0            # lidar returns farther than this are ignored [m]
+  robot_radius: 0.18         # inflation radius for traversability [m]

@@ -1,0 +1,189 @@
+#include "ssr/eval/harness.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "ssr/core/error.hpp"
+#include "ssr/core/file_io.hpp"
+#include "ssr/eval/progress.hpp"
+
+namespace ssr::eval {
+namespace {
+
+constexpr std::size_t kMaxListedFailures = 5;
+
+struct Job {
+  std::size_t episode = 0;
+  std::string planner;
+};
+
+// Drops a torn last line by rewriting the file with the valid lines, so appending never glues a
+// new line onto a fragment.
+std::vector<EpisodeResult> load_done(const std::filesystem::path& file, int* torn) {
+  auto done = read_results(file, torn);
+  if (*torn > 0) {
+    std::string text;
+    for (const auto& r : done) text += result_to_json_line(r) + "\n";
+    write_file_atomic(file, text);
+  }
+  return done;
+}
+
+}  // namespace
+
+bool HarnessOptions::is_valid(std::string* error) const {
+  if (out_dir.empty()) {
+    if (error) *error = "out_dir must be set";
+    return false;
+  }
+  if (jobs < 0) {
+    if (error) *error = "jobs must be >= 0 (0 = all cores), got " + std::to_string(jobs);
+    return false;
+  }
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    if (error) *error = "shard must satisfy 0 <= k < n, got " + to_string(shard);
+    return false;
+  }
+  return true;
+}
+
+HarnessReport run_harness(const std::vector<Episode>& episodes, RunSettings settings, const HarnessOptions& options,
+                          const EpisodeRunFn& run) {
+  std::string error;
+  if (!options.is_valid(&error)) throw Error("eval: " + error);
+  if (settings.planners.empty()) throw Error("eval: no planners given");
+  settings.shards = {options.shard};
+  std::filesystem::create_directories(options.out_dir);
+  if (const auto previous = read_run_settings(options.out_dir)) {
+    auto diffs = settings.differences(*previous);
+    if (previous->shards != settings.shards) diffs.push_back("shard");
+    if (!diffs.empty()) {
+      std::string message = "eval: " + options.out_dir.string() + " holds a run with different settings:";
+      for (const auto& d : diffs) message += " " + d + ";";
+      throw Error(message + " use another --out directory");
+    }
+  }
+  write_run_settings(options.out_dir, settings);
+
+  const auto results_file = options.out_dir / "episodes.jsonl";
+  HarnessReport report;
+  auto all_results = load_done(results_file, &report.torn_lines);
+  std::set<std::string> done;
+  for (const auto& r : all_results) done.insert(result_key(r.planner, r.episode_id));
+
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    if (!options.shard.contains(i)) continue;
+    for (const auto& planner : settings.planners) {
+      ++report.planned;
+      if (done.count(result_key(planner, episodes[i].id))) ++report.skipped_done;
+      else jobs.push_back({i, planner});
+    }
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  std::mutex mutex;
+  std::vector<std::string> failures;
+  {
+    std::FILE* sink = options.show_progress ? options.progress_out : nullptr;
+    std::unique_ptr<Progress> progress;
+    if (sink && !jobs.empty()) progress = std::make_unique<Progress>(jobs.size(), "eval", sink);
+    const int threads = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, jobs.size(), 1), [&](const auto& range) {
+        for (std::size_t j = range.begin(); j != range.end(); ++j) {
+          const auto& job = jobs[j];
+          const auto& episode = episodes[job.episode];
+          std::string note = job.planner + " " + episode.id;
+          try {
+            auto result = run(episode, job.planner);
+            result.planner = job.planner;
+            note += result.metrics.success ? " success" : " fail";
+            std::lock_guard lock(mutex);
+            append_line(results_file, result_to_json_line(result));
+            all_results.push_back(std::move(result));
+            ++report.ran;
+          } catch (const std::exception& e) {
+            std::lock_guard lock(mutex);
+            failures.push_back(note + ": " + e.what());
+            note += " ERROR";
+          }
+          if (progress) progress->tick(note);
+        }
+      });
+    });
+  }
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.summaries = summarize(all_results, settings.planners);
+  write_summary_files(options.out_dir, report.summaries);
+  if (!failures.empty()) {
+    std::sort(failures.begin(), failures.end());
+    std::string message = "eval: " + std::to_string(failures.size()) + " episode(s) failed (the others are saved in " +
+                          results_file.string() + "):";
+    for (std::size_t i = 0; i < std::min(failures.size(), kMaxListedFailures); ++i) message += "\n  " + failures[i];
+    throw Error(message);
+  }
+  return report;
+}
+
+std::vector<PlannerSummary> merge_runs(const std::vector<std::filesystem::path>& inputs,
+                                       const std::filesystem::path& out_dir) {
+  if (inputs.empty()) throw Error("merge: no input directories");
+  std::optional<RunSettings> merged;
+  std::vector<EpisodeResult> results;
+  std::map<std::string, std::string> origin;  // result key -> input dir
+  for (const auto& dir : inputs) {
+    const auto settings = read_run_settings(dir);
+    if (!settings) throw Error("merge: " + dir.string() + " has no run.json (not an eval output directory)");
+    if (!merged) {
+      merged = *settings;
+    } else {
+      const auto diffs = merged->differences(*settings);
+      if (!diffs.empty()) {
+        std::string message = "merge: " + dir.string() + " was run with different settings than " + inputs.front().string() + ":";
+        for (const auto& d : diffs) message += " " + d + ";";
+        throw Error(message);
+      }
+      for (const auto& sh : settings->shards) {
+        if (std::find(merged->shards.begin(), merged->shards.end(), sh) != merged->shards.end()) {
+          throw Error("merge: shard " + to_string(sh) + " appears twice (again in " + dir.string() + ")");
+        }
+        merged->shards.push_back(sh);
+      }
+    }
+    int torn = 0;
+    for (auto& r : read_results(dir / "episodes.jsonl", &torn)) {
+      const auto key = result_key(r.planner, r.episode_id);
+      if (const auto it = origin.find(key); it != origin.end()) {
+        throw Error("merge: planner '" + r.planner + "' episode '" + r.episode_id + "' is in both " + it->second +
+                    " and " + dir.string());
+      }
+      origin[key] = dir.string();
+      results.push_back(std::move(r));
+    }
+    if (torn > 0) throw Error("merge: " + dir.string() + "/episodes.jsonl ends in a torn line; rerun that shard to finish it");
+  }
+  std::filesystem::create_directories(out_dir);
+  if (const auto existing = read_run_settings(out_dir)) {
+    if (std::find(inputs.begin(), inputs.end(), out_dir) == inputs.end()) {
+      throw Error("merge: " + out_dir.string() + " already holds a run; choose an empty --out directory");
+    }
+  }
+  std::string text;
+  for (const auto& r : results) text += result_to_json_line(r) + "\n";
+  write_file_atomic(out_dir / "episodes.jsonl", text);
+  write_run_settings(out_dir, *merged);
+  auto summaries = summarize(results, merged->planners);
+  write_summary_files(out_dir, summaries);
+  return summaries;
+}
+
+}  // namespace ssr::eval

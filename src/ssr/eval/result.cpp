@@ -1,0 +1,132 @@
+#include "ssr/eval/result.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "ssr/core/error.hpp"
+#include "ssr/core/file_io.hpp"
+
+namespace ssr::eval {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// JSON has no infinity: an unreachable end is written as null and read back as +inf.
+Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+double number_or_inf(const Json& j) {
+  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
+}
+
+}  // namespace
+
+const char* to_string(Termination t) {
+  switch (t) {
+    case Termination::kStopped: return "stopped";
+    case Termination::kMaxSteps: return "max_steps";
+    case Termination::kParseError: return "parse_error";
+  }
+  return "?";
+}
+
+Termination termination_from_string(const std::string& s) {
+  for (auto t : {Termination::kStopped, Termination::kMaxSteps, Termination::kParseError}) {
+    if (s == to_string(t)) return t;
+  }
+  throw Error("unknown termination '" + s + "' (expected stopped, max_steps or parse_error)");
+}
+
+std::string result_key(const std::string& planner, const std::string& episode_id) {
+  return planner + "\t" + episode_id;
+}
+
+std::string result_to_json_line(const EpisodeResult& r) {
+  const auto& m = r.metrics;
+  Json j;
+  j["planner"] = r.planner;
+  j["episode_id"] = r.episode_id;
+  j["scene"] = r.scene;
+  j["goal_category"] = r.goal_category;
+  j["instruction"] = r.instruction;
+  j["parsed_category"] = r.parsed_category;
+  j["parse_ok"] = r.parse_ok;
+  j["seed"] = r.seed;
+  j["geodesic_distance"] = r.geodesic_distance;
+  j["success"] = m.success;
+  j["spl"] = m.spl;
+  j["soft_spl"] = m.soft_spl;
+  j["dts"] = number_or_null(m.dts);
+  j["start_distance"] = m.start_distance;
+  j["path_length"] = m.path_length;
+  j["steps"] = m.steps;
+  j["collisions"] = m.collisions;
+  j["invalid_commands"] = r.invalid_commands;
+  j["termination"] = to_string(r.termination);
+  j["stop_reason"] = r.stop_reason;
+  j["planning_ms"] = {{"mean", m.planning_ms.mean}, {"p95", m.planning_ms.p95}, {"max", m.planning_ms.max}};
+  j["wall_s"] = r.wall_s;
+  j["counters"] = r.counters;
+  return j.dump();
+}
+
+EpisodeResult result_from_json_line(const std::string& line, const std::string& source) {
+  try {
+    const Json j = Json::parse(line);
+    EpisodeResult r;
+    auto& m = r.metrics;
+    r.planner = j.at("planner").get<std::string>();
+    r.episode_id = j.at("episode_id").get<std::string>();
+    r.scene = j.at("scene").get<std::string>();
+    r.goal_category = j.at("goal_category").get<std::string>();
+    r.instruction = j.at("instruction").get<std::string>();
+    r.parsed_category = j.at("parsed_category").get<std::string>();
+    r.parse_ok = j.at("parse_ok").get<bool>();
+    r.seed = j.at("seed").get<std::uint64_t>();
+    r.geodesic_distance = j.at("geodesic_distance").get<double>();
+    m.success = j.at("success").get<bool>();
+    m.spl = j.at("spl").get<double>();
+    m.soft_spl = j.at("soft_spl").get<double>();
+    m.dts = number_or_inf(j.at("dts"));
+    m.start_distance = j.at("start_distance").get<double>();
+    m.path_length = j.at("path_length").get<double>();
+    m.steps = j.at("steps").get<int>();
+    m.collisions = j.at("collisions").get<int>();
+    r.invalid_commands = j.at("invalid_commands").get<int>();
+    r.termination = termination_from_string(j.at("termination").get<std::string>());
+    r.stop_reason = j.at("stop_reason").get<std::string>();
+    m.planning_ms.mean = j.at("planning_ms").at("mean").get<double>();
+    m.planning_ms.p95 = j.at("planning_ms").at("p95").get<double>();
+    m.planning_ms.max = j.at("planning_ms").at("max").get<double>();
+    r.wall_s = j.at("wall_s").get<double>();
+    r.counters = j.at("counters").get<std::map<std::string, std::int64_t>>();
+    return r;
+  } catch (const Json::exception& e) {
+    throw Error(source + ": malformed result line: " + e.what());
+  }
+}
+
+std::vector<EpisodeResult> read_results(const std::filesystem::path& path, int* torn_lines) {
+  if (torn_lines) *torn_lines = 0;
+  std::vector<EpisodeResult> out;
+  if (!std::filesystem::exists(path)) return out;
+  const std::string text = read_file(path);
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string source = path.string() + ":" + std::to_string(i + 1);
+    try {
+      out.push_back(result_from_json_line(lines[i], source));
+    } catch (const Error&) {
+      const bool last = i + 1 == lines.size();
+      if (!last) throw;
+      if (torn_lines) ++*torn_lines;  // a run killed mid-write: that episode simply runs again
+    }
+  }
+  return out;
+}
+
+}  // namespace ssr::eval

@@ -1,0 +1,52 @@
+#pragma once
+// The outcome of one planner on one episode: a line of DIR/episodes.jsonl. Self-contained (it
+// repeats the episode's fields) so reports, plots and paired comparisons need nothing else.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ssr/eval/metrics.hpp"
+
+namespace ssr::eval {
+
+/// Why an episode ended.
+enum class Termination {
+  kStopped,     ///< the policy said stop
+  kMaxSteps,    ///< the step budget ran out
+  kParseError,  ///< the instruction named no known object: the planner never ran
+};
+const char* to_string(Termination t);
+Termination termination_from_string(const std::string& s);  ///< throws ssr::Error
+
+struct EpisodeResult {
+  std::string planner;           ///< planner label as given to eval (name, or name@variant)
+  std::string episode_id;
+  std::string scene;
+  std::string goal_category;     ///< what the episode is scored against
+  std::string instruction;
+  std::string parsed_category;   ///< what the instruction parser made of it ("" on a parse error)
+  bool parse_ok = false;         ///< parsed_category == goal_category
+  std::uint64_t seed = 0;
+  double geodesic_distance = 0;  ///< from the episode file
+  Termination termination = Termination::kMaxSteps;
+  std::string stop_reason;       ///< the policy's reason text at the last step
+  int invalid_commands = 0;      ///< commands with NaN/inf waypoints (robot stayed)
+  EpisodeMetrics metrics;
+  double wall_s = 0;             ///< wall time of the whole episode (sensors + planner)
+  std::map<std::string, std::int64_t> counters;  ///< planner counters (reasoning calls, cache hits, ...)
+};
+
+std::string result_to_json_line(const EpisodeResult& r);
+/// Throws ssr::Error naming `source` on malformed input.
+EpisodeResult result_from_json_line(const std::string& line, const std::string& source);
+
+/// Reads DIR/episodes.jsonl. A malformed *last* line (a run killed mid-write) is dropped and
+/// reported through `torn_lines`; a malformed line anywhere else throws.
+std::vector<EpisodeResult> read_results(const std::filesystem::path& path, int* torn_lines = nullptr);
+
+/// Key used for resume and merge: "planner\tepisode_id".
+std::string result_key(const std::string& planner, const std::string& episode_id);
+
+}  // namespace ssr::eval

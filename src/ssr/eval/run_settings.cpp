@@ -1,0 +1,99 @@
+#include "ssr/eval/run_settings.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+
+#include "ssr/core/error.hpp"
+#include "ssr/core/file_io.hpp"
+
+namespace ssr::eval {
+namespace {
+
+using Json = nlohmann::ordered_json;
+constexpr const char* kFormat = "ssr-eval-run/1";
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ",") + s;
+  return out;
+}
+
+}  // namespace
+
+ShardSpec parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  ShardSpec s;
+  auto parse_int = [&](std::string_view part, int& value) {
+    const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    return ec == std::errc() && ptr == part.data() + part.size() && !part.empty();
+  };
+  const std::string_view view(text);
+  if (slash == std::string::npos || !parse_int(view.substr(0, slash), s.index) ||
+      !parse_int(view.substr(slash + 1), s.count) || s.count < 1 || s.index < 0 || s.index >= s.count) {
+    throw Error("--shard '" + text + "': expected k/n with 0 <= k < n, e.g. 0/4");
+  }
+  return s;
+}
+
+std::string to_string(const ShardSpec& shard) {
+  return std::to_string(shard.index) + "/" + std::to_string(shard.count);
+}
+
+std::vector<std::string> RunSettings::differences(const RunSettings& o) const {
+  std::vector<std::string> d;
+  if (episodes_hash != o.episodes_hash) d.push_back("episodes file content (" + episodes_hash + " vs " + o.episodes_hash + ")");
+  if (episode_count != o.episode_count) d.push_back("episode count");
+  if (planners != o.planners) d.push_back("planners (" + join(planners) + " vs " + join(o.planners) + ")");
+  if (overrides != o.overrides) d.push_back("--set overrides (" + join(overrides) + " vs " + join(o.overrides) + ")");
+  if (max_steps != o.max_steps) d.push_back("max_steps (" + std::to_string(max_steps) + " vs " + std::to_string(o.max_steps) + ")");
+  if (detector_config_hash != o.detector_config_hash) d.push_back("detector config");
+  return d;
+}
+
+std::string settings_to_json(const RunSettings& s) {
+  Json j;
+  j["format"] = kFormat;
+  j["episodes_file"] = s.episodes_file;
+  j["episodes_hash"] = s.episodes_hash;
+  j["episode_count"] = s.episode_count;
+  j["planners"] = s.planners;
+  j["overrides"] = s.overrides;
+  j["max_steps"] = s.max_steps;
+  j["detector_config_hash"] = s.detector_config_hash;
+  Json shards = Json::array();
+  for (const auto& sh : s.shards) shards.push_back(to_string(sh));
+  j["shards"] = shards;
+  return j.dump(2) + "\n";
+}
+
+RunSettings settings_from_json(const std::string& text, const std::string& source) {
+  try {
+    const Json j = Json::parse(text);
+    if (j.at("format").get<std::string>() != kFormat) throw Error(source + ": format must be " + kFormat);
+    RunSettings s;
+    s.episodes_file = j.at("episodes_file").get<std::string>();
+    s.episodes_hash = j.at("episodes_hash").get<std::string>();
+    s.episode_count = j.at("episode_count").get<std::size_t>();
+    s.planners = j.at("planners").get<std::vector<std::string>>();
+    s.overrides = j.at("overrides").get<std::vector<std::string>>();
+    s.max_steps = j.at("max_steps").get<int>();
+    s.detector_config_hash = j.at("detector_config_hash").get<std::string>();
+    for (const auto& sh : j.at("shards")) s.shards.push_back(parse_shard(sh.get<std::string>()));
+    return s;
+  } catch (const Json::exception& e) {
+    throw Error(source + ": malformed run settings: " + e.what());
+  }
+}
+
+std::optional<RunSettings> read_run_settings(const std::filesystem::path& dir) {
+  const auto path = dir / "run.json";
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  return settings_from_json(read_file(path), path.string());
+}
+
+void write_run_settings(const std::filesystem::path& dir, const RunSettings& s) {
+  write_file_atomic(dir / "run.json", settings_to_json(s));
+}
+
+}  // namespace ssr::eval

@@ -1,0 +1,46 @@
+#pragma once
+// DIR/run.json: the settings an eval output directory was produced with. A rerun into the same
+// DIR resumes only if they match, and `merge` combines only directories whose settings match
+// (apart from the shard), so one table never mixes incomparable runs.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ssr::eval {
+
+/// A deterministic slice of the episodes: episode i belongs to shard (i mod count). 0-based, so a
+/// Slurm array `--array=0-(N-1)` passes `--shard $SLURM_ARRAY_TASK_ID/N`.
+struct ShardSpec {
+  int index = 0;
+  int count = 1;
+  bool operator==(const ShardSpec&) const = default;
+  bool contains(std::size_t episode_index) const {
+    return static_cast<int>(episode_index % static_cast<std::size_t>(count)) == index;
+  }
+};
+/// Parses "k/n" with 0 <= k < n; throws ssr::Error otherwise.
+ShardSpec parse_shard(const std::string& text);
+std::string to_string(const ShardSpec& shard);
+
+struct RunSettings {
+  std::string episodes_hash;             ///< content_hash of the episodes file
+  std::string episodes_file;             ///< informational (paths may differ between machines)
+  std::size_t episode_count = 0;         ///< episodes in the whole file (all shards)
+  std::vector<std::string> planners;     ///< labels, in the order given
+  std::vector<std::string> overrides;    ///< --set assignments, in the order given
+  int max_steps = 500;
+  std::string detector_config_hash;      ///< content hash of the detector YAML used
+  std::vector<ShardSpec> shards;         ///< the slice(s) this directory holds (several after merge)
+
+  /// Human-readable list of differences in everything but shards and episodes_file; empty = same.
+  std::vector<std::string> differences(const RunSettings& other) const;
+};
+
+std::string settings_to_json(const RunSettings& s);
+RunSettings settings_from_json(const std::string& text, const std::string& source);
+/// Reads DIR/run.json if it exists.
+std::optional<RunSettings> read_run_settings(const std::filesystem::path& dir);
+void write_run_settings(const std::filesystem::path& dir, const RunSettings& s);
+
+}  // namespace ssr::eval

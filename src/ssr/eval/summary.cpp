@@ -1,0 +1,152 @@
+#include "ssr/eval/summary.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "ssr/core/file_io.hpp"
+
+namespace ssr::eval {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<PlannerSummary> summarize(const std::vector<EpisodeResult>& results,
+                                      const std::vector<std::string>& planner_order) {
+  std::map<std::string, std::vector<const EpisodeResult*>> by_planner;
+  for (const auto& r : results) by_planner[r.planner].push_back(&r);
+  std::vector<std::string> order;
+  for (const auto& p : planner_order) {
+    if (by_planner.count(p) && std::find(order.begin(), order.end(), p) == order.end()) order.push_back(p);
+  }
+  for (const auto& [p, rs] : by_planner) {
+    if (std::find(order.begin(), order.end(), p) == order.end()) order.push_back(p);
+  }
+  std::vector<PlannerSummary> out;
+  for (const auto& name : order) {
+    const auto& rs = by_planner[name];
+    PlannerSummary s;
+    s.planner = name;
+    s.episodes = static_cast<int>(rs.size());
+    double dts_sum = 0, p95_sum = 0, ms_weighted = 0;
+    long total_steps = 0;
+    for (const auto* r : rs) {
+      const auto& m = r->metrics;
+      s.successes += m.success ? 1 : 0;
+      s.spl += m.spl;
+      s.soft_spl += m.soft_spl;
+      if (std::isfinite(m.dts)) dts_sum += m.dts;
+      else ++s.dts_unreachable;
+      s.mean_steps += m.steps;
+      s.mean_collisions += m.collisions;
+      s.mean_path_length += m.path_length;
+      ms_weighted += m.planning_ms.mean * m.steps;
+      total_steps += m.steps;
+      p95_sum += m.planning_ms.p95;
+      s.planning_ms_max = std::max(s.planning_ms_max, m.planning_ms.max);
+      if (!r->parse_ok) ++s.misparsed;
+      auto& c = s.categories[r->goal_category];
+      ++c.episodes;
+      c.successes += m.success ? 1 : 0;
+    }
+    const double n = std::max(1, s.episodes);
+    s.sr = s.successes / n;
+    s.spl /= n;
+    s.soft_spl /= n;
+    const int reachable = s.episodes - s.dts_unreachable;
+    s.dts = reachable > 0 ? dts_sum / reachable : 0.0;
+    s.mean_steps /= n;
+    s.mean_collisions /= n;
+    s.mean_path_length /= n;
+    s.planning_ms_mean = total_steps > 0 ? ms_weighted / static_cast<double>(total_steps) : 0.0;
+    s.planning_ms_p95 = p95_sum / n;
+    for (auto& [cat, c] : s.categories) c.sr = c.episodes ? static_cast<double>(c.successes) / c.episodes : 0.0;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::string summary_to_json(const std::vector<PlannerSummary>& summaries) {
+  Json planners = Json::array();
+  for (const auto& s : summaries) {
+    Json j;
+    j["planner"] = s.planner;
+    j["episodes"] = s.episodes;
+    j["successes"] = s.successes;
+    j["sr"] = s.sr;
+    j["spl"] = s.spl;
+    j["soft_spl"] = s.soft_spl;
+    j["dts"] = s.dts;
+    j["dts_unreachable"] = s.dts_unreachable;
+    j["mean_steps"] = s.mean_steps;
+    j["mean_collisions"] = s.mean_collisions;
+    j["mean_path_length"] = s.mean_path_length;
+    j["planning_ms_mean"] = s.planning_ms_mean;
+    j["planning_ms_p95"] = s.planning_ms_p95;
+    j["planning_ms_max"] = s.planning_ms_max;
+    j["misparsed"] = s.misparsed;
+    Json cats = Json::object();
+    for (const auto& [cat, c] : s.categories) {
+      cats[cat] = {{"episodes", c.episodes}, {"successes", c.successes}, {"sr", c.sr}};
+    }
+    j["categories"] = cats;
+    planners.push_back(j);
+  }
+  Json root;
+  root["format"] = "ssr-eval-summary/1";
+  root["planners"] = planners;
+  return root.dump(2) + "\n";
+}
+
+std::string summary_to_markdown(const std::vector<PlannerSummary>& summaries) {
+  std::string md = "# Object navigation results\n\n";
+  md += "| Method | Episodes | SR (%) | SPL | SoftSPL | DTS (m) | Steps | Collisions | Plan ms (mean) | Plan ms (p95) |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& s : summaries) {
+    const std::string label = s.planner == "oracle" ? "oracle (upper bound)" : s.planner;
+    md += "| " + label + " | " + std::to_string(s.episodes) + " | " + fixed(100.0 * s.sr, 1) + " | " +
+          fixed(s.spl, 3) + " | " + fixed(s.soft_spl, 3) + " | " + fixed(s.dts, 2) + " | " + fixed(s.mean_steps, 1) +
+          " | " + fixed(s.mean_collisions, 1) + " | " + fixed(s.planning_ms_mean, 2) + " | " +
+          fixed(s.planning_ms_p95, 2) + " |\n";
+  }
+  std::set<std::string> categories;
+  for (const auto& s : summaries) {
+    for (const auto& [cat, c] : s.categories) categories.insert(cat);
+  }
+  md += "\n## Success rate (%) per goal category\n\n| Method |";
+  for (const auto& c : categories) md += " " + c + " |";
+  md += "\n|---|";
+  for (std::size_t i = 0; i < categories.size(); ++i) md += "---:|";
+  md += "\n";
+  for (const auto& s : summaries) {
+    md += "| " + s.planner + " |";
+    for (const auto& c : categories) {
+      const auto it = s.categories.find(c);
+      md += it == s.categories.end() ? " - |"
+                                     : " " + fixed(100.0 * it->second.sr, 1) + " (" +
+                                           std::to_string(it->second.episodes) + ") |";
+    }
+    md += "\n";
+  }
+  md += "\nSR: stopped within the success distance of a goal instance (geodesic to the nearest goal view\n"
+        "cell <= tolerance). DTS: mean geodesic distance to the nearest goal view cell at the end.\n"
+        "Per-category cells: SR (episodes). Definitions: docs/evaluation.md.\n";
+  return md;
+}
+
+void write_summary_files(const std::filesystem::path& dir, const std::vector<PlannerSummary>& summaries) {
+  write_file_atomic(dir / "summary.json", summary_to_json(summaries));
+  write_file_atomic(dir / "summary.md", summary_to_markdown(summaries));
+}
+
+}  // namespace ssr::eval

@@ -1,0 +1,47 @@
+#pragma once
+// Aggregates per-episode results into per-planner numbers: DIR/summary.json and DIR/summary.md
+// (the paper's Table I layout plus per-category SR). Regenerable from episodes.jsonl alone.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ssr/eval/result.hpp"
+
+namespace ssr::eval {
+
+struct CategorySummary {
+  int episodes = 0;
+  int successes = 0;
+  double sr = 0;
+};
+
+struct PlannerSummary {
+  std::string planner;
+  int episodes = 0;
+  int successes = 0;
+  double sr = 0;                ///< fraction in [0, 1] (summary.md shows percent)
+  double spl = 0;
+  double soft_spl = 0;
+  double dts = 0;               ///< mean over episodes whose end is reachable
+  int dts_unreachable = 0;      ///< episodes left out of dts (end not connected to a goal)
+  double mean_steps = 0;
+  double mean_collisions = 0;
+  double mean_path_length = 0;
+  double planning_ms_mean = 0;  ///< step-weighted mean of per-step planning time
+  double planning_ms_p95 = 0;   ///< mean over episodes of each episode's p95
+  double planning_ms_max = 0;   ///< max over all steps
+  int misparsed = 0;            ///< parsed category != goal category (incl. parse errors)
+  std::map<std::string, CategorySummary> categories;
+};
+
+/// One summary per planner, in `planner_order` first, then any others alphabetically.
+std::vector<PlannerSummary> summarize(const std::vector<EpisodeResult>& results,
+                                      const std::vector<std::string>& planner_order = {});
+
+std::string summary_to_json(const std::vector<PlannerSummary>& summaries);
+std::string summary_to_markdown(const std::vector<PlannerSummary>& summaries);
+/// Writes DIR/summary.json and DIR/summary.md atomically.
+void write_summary_files(const std::filesystem::path& dir, const std::vector<PlannerSummary>& summaries);
+
+}  // namespace ssr::eval

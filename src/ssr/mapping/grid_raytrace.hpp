@@ -1,0 +1,106 @@
+#pragma once
+// 2D grid traversal of a segment (Amanatides & Woo, "A Fast Voxel Traversal Algorithm", 1987).
+// Cell (i, j) covers [i*res, (i+1)*res) x [j*res, (j+1)*res) in world metres, as in OccupancyGrid.
+// Header-only templates so the per-cell callback inlines (this runs for every lidar ray).
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "ssr/core/geometry.hpp"
+
+namespace ssr::mapping {
+
+namespace raytrace_detail {
+
+struct Axis {
+  int cell = 0;      ///< current cell along this axis
+  int end = 0;       ///< cell of the segment's end point
+  int step = 0;      ///< -1, 0 or +1
+  double t_max = 0;  ///< segment parameter of the next cell boundary on this axis
+  double t_delta = 0;
+
+  Axis(double from, double to, double inv_res) {
+    const double g0 = from * inv_res;
+    const double g1 = to * inv_res;
+    cell = static_cast<int>(std::floor(g0));
+    end = static_cast<int>(std::floor(g1));
+    const double d = g1 - g0;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    if (end > cell) {
+      step = 1;
+      t_delta = 1.0 / d;
+      t_max = (cell + 1 - g0) / d;
+    } else if (end < cell) {
+      step = -1;
+      t_delta = -1.0 / d;
+      t_max = (cell - g0) / d;
+    } else {
+      t_max = kInf;
+      t_delta = kInf;
+    }
+  }
+};
+
+}  // namespace raytrace_detail
+
+/// Visits, in order, every cell the segment a->b passes through, from a's cell to b's cell
+/// inclusive, calling `visit(CellIndex, t_enter, t_exit)` with the segment parameters in [0, 1]
+/// where it enters and leaves that cell. Stops early when `visit` returns false. Consecutive cells
+/// share an edge (4-connected); the number of cells is |dx| + |dy| + 1 in cells, so the walk always
+/// ends exactly at b's cell even when rounding makes boundary crossings ambiguous.
+/// Returns false if stopped early.
+template <typename Visit>
+bool trace_segment(const Vec2& a, const Vec2& b, double resolution, Visit&& visit) {
+  const double inv_res = 1.0 / resolution;
+  raytrace_detail::Axis ax(a.x, b.x, inv_res);
+  raytrace_detail::Axis ay(a.y, b.y, inv_res);
+  const int steps = std::abs(ax.end - ax.cell) + std::abs(ay.end - ay.cell);
+  double t = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    // Once an axis has reached its end cell it must not step again (robust against rounding).
+    const bool step_x = ay.cell == ay.end || (ax.cell != ax.end && ax.t_max < ay.t_max);
+    raytrace_detail::Axis& axis = step_x ? ax : ay;
+    const double t_exit = std::min(axis.t_max, 1.0);
+    if (!visit(CellIndex{ax.cell, ay.cell}, t, t_exit)) return false;
+    t = t_exit;
+    axis.cell += axis.step;
+    axis.t_max += axis.t_delta;
+  }
+  return visit(CellIndex{ax.cell, ay.cell}, t, 1.0);
+}
+
+/// Like trace_segment but conservative at corners: when the segment passes exactly (within
+/// `corner_epsilon` in parameter units) through a grid vertex, both cells beside the vertex are
+/// visited too. Used for line-of-sight checks without corner cutting. `visit(CellIndex)`.
+template <typename Visit>
+bool trace_supercover(const Vec2& a, const Vec2& b, double resolution, Visit&& visit,
+                      double corner_epsilon = 1e-9) {
+  const double inv_res = 1.0 / resolution;
+  raytrace_detail::Axis ax(a.x, b.x, inv_res);
+  raytrace_detail::Axis ay(a.y, b.y, inv_res);
+  int steps = std::abs(ax.end - ax.cell) + std::abs(ay.end - ay.cell);
+  while (steps > 0) {
+    if (!visit(CellIndex{ax.cell, ay.cell})) return false;
+    const bool both_moving = ax.cell != ax.end && ay.cell != ay.end;
+    if (both_moving && std::abs(ax.t_max - ay.t_max) <= corner_epsilon) {
+      // Through a vertex: the two side cells touch the segment at one point; check both.
+      if (!visit(CellIndex{ax.cell + ax.step, ay.cell})) return false;
+      if (!visit(CellIndex{ax.cell, ay.cell + ay.step})) return false;
+      ax.cell += ax.step;
+      ax.t_max += ax.t_delta;
+      ay.cell += ay.step;
+      ay.t_max += ay.t_delta;
+      steps -= 2;
+      continue;
+    }
+    const bool step_x = ay.cell == ay.end || (ax.cell != ax.end && ax.t_max < ay.t_max);
+    raytrace_detail::Axis& axis = step_x ? ax : ay;
+    axis.cell += axis.step;
+    axis.t_max += axis.t_delta;
+    --steps;
+  }
+  return visit(CellIndex{ax.cell, ay.cell});
+}
+
+}  // namespace ssr::mapping

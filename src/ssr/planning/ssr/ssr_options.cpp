@@ -1,0 +1,158 @@
+#include "ssr/planning/ssr/ssr_options.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "ssr/core/config.hpp"
+#include "ssr/core/error.hpp"
+
+namespace ssr::planning::ssr_planner {
+namespace {
+
+std::string text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Small helpers that turn a range check into "key must be ..., got value".
+struct Checker {
+  std::string* error;
+  bool ok = true;
+
+  void fail(const std::string& message) {
+    if (ok && error) *error = message;
+    ok = false;
+  }
+  void positive(const char* key, double v) {
+    if (!(v > 0.0)) fail(std::string(key) + " must be > 0, got " + text(v));
+  }
+  void non_negative(const char* key, double v) {
+    if (!(v >= 0.0)) fail(std::string(key) + " must be >= 0, got " + text(v));
+  }
+  void in_range(const char* key, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi)) fail(std::string(key) + " must be in [" + text(lo) + ", " + text(hi) + "], got " + text(v));
+  }
+  void at_least(const char* key, int v, int lo) {
+    if (v < lo) fail(std::string(key) + " must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
+  }
+};
+
+}  // namespace
+
+double SsrOptions::fov_angle() const { return fov_angle_deg * M_PI / 180.0; }
+
+bool SsrOptions::is_valid(std::string* error) const {
+  Checker c{error};
+  c.positive("replan_period_s", replan_period_s);
+  c.positive("local_horizon_size", local_horizon_size);
+  c.at_least("viewpoint_samples", viewpoint_samples, 1);
+  c.non_negative("lambda1", lambda1);
+  c.non_negative("lambda2", lambda2);
+  if (c.ok && lambda1 + lambda2 <= 0.0) c.fail("lambda1 + lambda2 must be > 0, got both 0");
+  c.positive("sensor_range", sensor_range);
+  c.at_least("coverage_rays", coverage_rays, 4);
+  c.non_negative("unknown_depth", unknown_depth);
+  c.positive("semantic_radius", semantic_radius);
+  c.positive("semantic_saturation", semantic_saturation);
+  c.non_negative("screening_threshold", screening_threshold);
+  c.non_negative("min_marginal_score", min_marginal_score);
+  c.at_least("max_final_viewpoints", max_final_viewpoints, 1);
+  c.non_negative("tsp_time_budget_ms", tsp_time_budget_ms);
+  c.at_least("tsp_max_iterations", tsp_max_iterations, 0);
+  c.positive("waypoint_spacing", waypoint_spacing);
+  c.positive("viewpoint_reached", viewpoint_reached);
+  c.positive("subregion_size", subregion_size);
+  c.positive("r_xy", r_xy);
+  c.in_range("phase_one_threshold", phase_one_threshold, 0.0, 1.0);
+  c.non_negative("activation_threshold", activation_threshold);
+  c.non_negative("region_switch_margin", region_switch_margin);
+  c.at_least("global_samples_per_region", global_samples_per_region, 0);
+  c.at_least("global_regions_per_cycle", global_regions_per_cycle, 0);
+  c.positive("semantic_alpha", semantic_alpha);
+  c.in_range("min_relevance", min_relevance, 0.0, 1.0);
+  if (c.ok && min_relevance <= 0.0) c.fail("min_relevance (I_target) must be > 0 (the paper: never zero), got 0");
+  c.at_least("coverage_cells", coverage_cells, 1);
+  if (c.ok && coverage_cells > 64) c.fail("coverage_cells must be <= 64, got " + std::to_string(coverage_cells));
+  c.positive("fov_radius", fov_radius);
+  c.in_range("fov_angle_deg", fov_angle_deg, 1.0, 360.0);
+  c.in_range("coverage_tau", coverage_tau, 0.0, 1.0);
+  c.non_negative("heading_min_displacement", heading_min_displacement);
+  c.in_range("confirm_confidence", confirm_confidence, 0.0, 1.0);
+  c.at_least("confirm_sightings", confirm_sightings, 1);
+  c.positive("confirm_cluster_radius", confirm_cluster_radius);
+  c.positive("approach_distance", approach_distance);
+  c.positive("stop_distance", stop_distance);
+  if (c.ok) {
+    std::string occupancy_error;
+    if (!occupancy.is_valid(&occupancy_error)) c.fail("occupancy." + occupancy_error);
+  }
+  return c.ok;
+}
+
+SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& source) {
+  SsrOptions o;
+  ConfigReader r(node, source);
+  r.get("use_semantics", o.use_semantics);
+  r.get("use_coverage_memory", o.use_coverage_memory);
+  r.get("use_two_phase_search", o.use_two_phase_search);
+  r.get("replan_period_s", o.replan_period_s);
+  r.get("local_horizon_size", o.local_horizon_size);
+  r.get("viewpoint_samples", o.viewpoint_samples);
+  r.get("lambda1", o.lambda1);
+  r.get("lambda2", o.lambda2);
+  r.get("sensor_range", o.sensor_range);
+  r.get("coverage_rays", o.coverage_rays);
+  r.get("unknown_depth", o.unknown_depth);
+  r.get("semantic_radius", o.semantic_radius);
+  r.get("semantic_saturation", o.semantic_saturation);
+  r.get("screening_threshold", o.screening_threshold);
+  r.get("min_marginal_score", o.min_marginal_score);
+  r.get("max_final_viewpoints", o.max_final_viewpoints);
+  r.get("tsp_time_budget_ms", o.tsp_time_budget_ms);
+  r.get("tsp_max_iterations", o.tsp_max_iterations);
+  r.get("waypoint_spacing", o.waypoint_spacing);
+  r.get("viewpoint_reached", o.viewpoint_reached);
+  r.get("subregion_size", o.subregion_size);
+  r.get("r_xy", o.r_xy);
+  r.get("phase_one_threshold", o.phase_one_threshold);
+  r.get("activation_threshold", o.activation_threshold);
+  r.get("region_switch_margin", o.region_switch_margin);
+  r.get("global_samples_per_region", o.global_samples_per_region);
+  r.get("global_regions_per_cycle", o.global_regions_per_cycle);
+  r.get("semantic_alpha", o.semantic_alpha);
+  r.get("min_relevance", o.min_relevance);
+  r.get("coverage_cells", o.coverage_cells);
+  r.get("fov_radius", o.fov_radius);
+  r.get("fov_angle_deg", o.fov_angle_deg);
+  r.get("coverage_tau", o.coverage_tau);
+  r.get("heading_min_displacement", o.heading_min_displacement);
+  r.get("confirm_confidence", o.confirm_confidence);
+  r.get("confirm_sightings", o.confirm_sightings);
+  r.get("confirm_cluster_radius", o.confirm_cluster_radius);
+  r.get("approach_distance", o.approach_distance);
+  r.get("stop_distance", o.stop_distance);
+  {
+    auto occ = r.section("occupancy");
+    occ.get("resolution", o.occupancy.resolution);
+    occ.get("floor_z", o.occupancy.floor_z);
+    occ.get("obstacle_min_z", o.occupancy.obstacle_min_z);
+    occ.get("obstacle_max_z", o.occupancy.obstacle_max_z);
+    occ.get("max_range", o.occupancy.max_range);
+    occ.get("robot_radius", o.occupancy.robot_radius);
+    occ.finish();
+  }
+  r.finish();
+  std::string error;
+  if (!o.is_valid(&error)) throw Error(source + ": " + error);
+  return o;
+}
+
+SsrOptions SsrOptions::without_semantics() const {
+  SsrOptions o = *this;
+  o.use_semantics = false;
+  o.lambda2 = 0.0;
+  return o;
+}
+
+}  // namespace ssr::planning::ssr_planner

@@ -1,0 +1,83 @@
+#pragma once
+// Every parameter of the SSR-ZSON planner (paper §III-B..D), with the paper's symbol where it has
+// one. Defaults are the indoor-house preset and equal configs/ssr.yaml (a test checks this).
+// Keys are flat so that an ablation is one `--set key=value` (e.g. `--set lambda2=0`).
+#include <cstdint>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "ssr/mapping/occupancy_grid.hpp"
+
+namespace ssr::planning::ssr_planner {
+
+struct SsrOptions {
+  // --- ablation switches -------------------------------------------------------------------
+  bool use_semantics = true;        ///< off: λ2 ignored, no region semantic score (the `tare` baseline)
+  bool use_coverage_memory = true;  ///< off: regions never become worthless
+  bool use_two_phase_search = true; ///< off: region semantic score is phase two (Gaussian) only
+
+  // --- cycle ---------------------------------------------------------------------------------
+  double replan_period_s = 0.5;  ///< new plan at most every this many seconds of Observation::time
+
+  // --- viewpoint level (§III-C) --------------------------------------------------------------
+  double local_horizon_size = 10.0;  ///< side of the square local horizon centred on the robot [m]
+  int viewpoint_samples = 120;       ///< random candidates per cycle in the local horizon
+  double lambda1 = 1.0;              ///< λ1: weight of the normalised geometric coverage S_cov
+  double lambda2 = 1.0;              ///< λ2: weight of the normalised semantic density S_sem-density
+  double sensor_range = 4.0;         ///< range of the visibility rays for S_cov [m]
+  int coverage_rays = 120;           ///< rays cast around a viewpoint for S_cov
+  double unknown_depth = 1.0;        ///< a ray counts unknown cells for at most this far past the known space [m]
+  double semantic_radius = 1.5;      ///< r: radius of the semantic-density cylinder [m]
+  double semantic_saturation = 8.0;  ///< S_sem-density normaliser: this many points give 1.0
+  double screening_threshold = 0.05; ///< stage 1: candidates with S_viewpoint below this are dropped
+  double min_marginal_score = 0.05;  ///< stage 2: greedy picks stop when the marginal score is below this
+  int max_final_viewpoints = 12;     ///< stage 2: at most this many final viewpoints
+
+  // --- local tour ----------------------------------------------------------------------------
+  double tsp_time_budget_ms = 5.0;  ///< wall-time cap of the TSP improvement phase
+  int tsp_max_iterations = 2000;    ///< cap on 2-opt/Or-opt improvement passes
+  double waypoint_spacing = 0.5;    ///< Command.path keeps a waypoint at least every this many metres
+  double viewpoint_reached = 0.5;   ///< a tour viewpoint within this distance counts as visited [m]
+
+  // --- region level (§III-C) -----------------------------------------------------------------
+  double subregion_size = 4.0;           ///< side of one square sub-region C_i [m]
+  double r_xy = 2.0;                     ///< r_xy: neighbourhood radius of the Gaussian search; σ = (√2/2)·r_xy
+  double phase_one_threshold = 0.8;      ///< phase one returns the first point stronger than this
+  double activation_threshold = 0.05;    ///< S̄_C above this puts C_i on the to-explore list
+  double region_switch_margin = 0.2;     ///< keep the current target region unless another beats it by this fraction
+  int global_samples_per_region = 4;     ///< viewpoints sampled in each region outside the local horizon
+  int global_regions_per_cycle = 8;      ///< regions outside the horizon re-scored per cycle (round robin)
+
+  // --- semantic cloud (§III-B) ---------------------------------------------------------------
+  double semantic_alpha = 1.0;        ///< α: dynamic relevance parameter in max(α·S_s, I_target)
+  double min_relevance = 0.05;        ///< I_target: floor of a point's relevance (never zero)
+
+  // --- coverage memory (§III-D) --------------------------------------------------------------
+  int coverage_cells = 8;                  ///< N: each sub-region has N×N coverage cells
+  double fov_radius = 3.0;                 ///< R: radius of the planar FOV sector [m]
+  double fov_angle_deg = 87.0;             ///< α: full opening angle of the FOV sector [deg] (D435i)
+  double coverage_tau = 0.7;               ///< τ: leaving a region with cov ≥ τ makes it worthless
+  double heading_min_displacement = 0.05;  ///< below this displacement the previous heading is reused [m]
+
+  // --- goal ----------------------------------------------------------------------------------
+  double confirm_confidence = 0.5;   ///< c_min: detections of the target below this are ignored
+  int confirm_sightings = 2;         ///< k: cycles with a confident sighting needed to confirm
+  double confirm_cluster_radius = 1.0;  ///< sightings within this distance belong to one object [m]
+  double approach_distance = 0.8;    ///< approach a free cell within this distance of the object [m]
+  double stop_distance = 0.8;        ///< stop once the robot is within this distance of the object [m]
+
+  mapping::OccupancyOptions occupancy;  ///< the planner's own map (section `occupancy`)
+
+  /// Full FOV angle in radians.
+  double fov_angle() const;
+  bool is_valid(std::string* error) const;
+
+  /// Reads the options from `node` (null = defaults); unknown keys and bad values throw
+  /// ssr::Error naming `source` and the key.
+  static SsrOptions from_yaml(const YAML::Node& node, const std::string& source);
+  /// Options of the geometric `tare` baseline: the same pipeline with semantics off.
+  SsrOptions without_semantics() const;
+};
+
+}  // namespace ssr::planning::ssr_planner

@@ -1,0 +1,379 @@
+#include "ssr/reasoning/knowledge_base.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "ssr/core/config.hpp"
+#include "ssr/core/error.hpp"
+#include "ssr/core/file_io.hpp"
+#include "ssr/reasoning/embedded_data.hpp"
+#include "ssr/reasoning/text_normalize.hpp"
+
+namespace ssr::reasoning {
+
+namespace {
+
+const std::set<std::string> kTopLevelKeys = {"about", "rooms", "objects", "coupling", "intents", "meaningless"};
+const std::set<std::string> kObjectKeys = {"rooms", "synonyms", "plurals", "note"};
+
+struct Located {
+  std::string file;
+  YAML::Node node;
+};
+
+std::string at(const std::string& file, const YAML::Node& node) {
+  const auto mark = node.Mark();
+  if (mark.line < 0) return file;
+  return file + ":" + std::to_string(mark.line + 1);
+}
+
+[[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& message) {
+  throw Error(at(file, node) + ": " + message);
+}
+
+bool is_snake_case(const std::string& s) {
+  if (s.empty() || !(std::islower(static_cast<unsigned char>(s[0])) != 0)) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) != 0 || std::isdigit(static_cast<unsigned char>(c)) != 0 ||
+           c == '_';
+  });
+}
+
+std::string scalar(const std::string& file, const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) fail(file, node, field + ": expected a string");
+  return node.Scalar();
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  const auto close = closest_matches(word, candidates, 1);
+  return close.empty() ? "" : " (did you mean " + close.front() + "?)";
+}
+
+std::string fnv1a_hex(const std::vector<KnowledgeBase::SourceFile>& files) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&](std::string_view s) {
+    for (unsigned char c : s) {
+      h ^= c;
+      h *= 1099511628211ULL;
+    }
+    h ^= 0xff;
+    h *= 1099511628211ULL;
+  };
+  for (const auto& f : files) {
+    mix(f.name);
+    mix(f.text);
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace
+
+// Builds a KnowledgeBase in passes: rooms, objects (+ names), meaningless labels, intents, coupling.
+class KnowledgeBaseLoader {
+ public:
+  explicit KnowledgeBaseLoader(const std::vector<KnowledgeBase::SourceFile>& files) {
+    if (files.empty()) throw Error("knowledge base: no files to load");
+    for (const auto& f : files) split(f);
+    for (const auto& r : rooms_) load_rooms(r);
+    for (const auto& o : objects_) load_objects(o);
+    add_generated_plurals();
+    for (const auto& m : meaningless_) load_meaningless(m);
+    for (const auto& i : intents_) load_intents(i);
+    kb_.coupling_.assign(kb_.categories_.size() * kb_.categories_.size(), 0.0);
+    for (const auto& c : coupling_) load_coupling(c);
+    if (kb_.rooms_.empty()) throw Error("knowledge base: no room types defined (key `rooms`)");
+    if (kb_.categories_.empty()) throw Error("knowledge base: no object categories defined (key `objects`)");
+    kb_.version_ = fnv1a_hex(files);
+  }
+  KnowledgeBase take() { return std::move(kb_); }
+
+ private:
+  void split(const KnowledgeBase::SourceFile& f) {
+    const YAML::Node root = load_yaml_text(f.text, f.name);
+    if (!root.IsMap()) throw Error(f.name + ": expected a mapping at the top level");
+    bool has_about = false;
+    for (const auto& kv : root) {
+      const std::string key = kv.first.as<std::string>();
+      if (!kTopLevelKeys.count(key))
+        fail(f.name, kv.first, "unknown key `" + key + "`" +
+                                   did_you_mean(key, {kTopLevelKeys.begin(), kTopLevelKeys.end()}));
+      if (key == "about") has_about = kv.second.IsScalar() && !kv.second.Scalar().empty();
+      if (key == "rooms") rooms_.push_back({f.name, kv.second});
+      if (key == "objects") objects_.push_back({f.name, kv.second});
+      if (key == "coupling") coupling_.push_back({f.name, kv.second});
+      if (key == "intents") intents_.push_back({f.name, kv.second});
+      if (key == "meaningless") meaningless_.push_back({f.name, kv.second});
+    }
+    if (!has_about) throw Error(f.name + ": missing `about:` (say how this knowledge was made)");
+  }
+
+  void load_rooms(const Located& l) {
+    if (!l.node.IsMap()) fail(l.file, l.node, "rooms: expected a mapping room_type -> description");
+    for (const auto& kv : l.node) {
+      const std::string name = scalar(l.file, kv.first, "rooms");
+      if (!is_snake_case(name)) fail(l.file, kv.first, "rooms." + name + ": room types are lower_snake_case");
+      if (std::find(kb_.rooms_.begin(), kb_.rooms_.end(), name) != kb_.rooms_.end())
+        fail(l.file, kv.first, "rooms." + name + ": defined twice");
+      kb_.rooms_.push_back(name);
+    }
+  }
+
+  void load_objects(const Located& l) {
+    if (!l.node.IsMap()) fail(l.file, l.node, "objects: expected a mapping category -> {rooms, synonyms}");
+    for (const auto& kv : l.node) {
+      const std::string name = scalar(l.file, kv.first, "objects");
+      const std::string field = "objects." + name;
+      if (!is_snake_case(name)) fail(l.file, kv.first, field + ": categories are lower_snake_case");
+      if (kb_.category_by_name_.count(name)) fail(l.file, kv.first, field + ": defined twice");
+      const YAML::Node& body = kv.second;
+      if (!body.IsMap()) fail(l.file, body, field + ": expected a mapping with `rooms`");
+      for (const auto& k : body) {
+        const std::string key = k.first.as<std::string>();
+        if (!kObjectKeys.count(key))
+          fail(l.file, k.first, field + ": unknown key `" + key + "`" +
+                                    did_you_mean(key, {kObjectKeys.begin(), kObjectKeys.end()}));
+      }
+      ObjectCategory cat;
+      cat.name = name;
+      cat.room_probability = read_distribution(l.file, body["rooms"], field + ".rooms", body);
+      const std::size_t index = kb_.categories_.size();
+      kb_.category_by_name_[name] = index;
+      add_explicit_phrase(l.file, kv.first, field, name, index);
+      for (const char* list : {"synonyms", "plurals"}) {
+        if (!body[list]) continue;
+        if (!body[list].IsSequence()) fail(l.file, body[list], field + "." + list + ": expected a list");
+        for (const auto& s : body[list]) {
+          const std::string text = scalar(l.file, s, field + "." + list);
+          add_explicit_phrase(l.file, s, field + "." + list, text, index);
+          if (std::string(list) == "synonyms") cat.synonyms.push_back(text);
+        }
+      }
+      kb_.categories_.push_back(std::move(cat));
+    }
+  }
+
+  std::vector<double> read_distribution(const std::string& file, const YAML::Node& node, const std::string& field,
+                                        const YAML::Node& parent) {
+    if (!node) fail(file, parent, field + ": missing (P(room | object) over room types)");
+    if (!node.IsMap() || node.size() == 0) fail(file, node, field + ": expected a mapping room_type -> probability");
+    std::vector<double> p(kb_.rooms_.size(), 0.0);
+    double sum = 0;
+    for (const auto& kv : node) {
+      const std::string room = scalar(file, kv.first, field);
+      const auto it = std::find(kb_.rooms_.begin(), kb_.rooms_.end(), room);
+      if (it == kb_.rooms_.end())
+        fail(file, kv.first, field + "." + room + ": unknown room type" + did_you_mean(room, kb_.rooms_));
+      double v = 0;
+      try {
+        v = kv.second.as<double>();
+      } catch (const YAML::Exception&) {
+        fail(file, kv.second, field + "." + room + ": expected a probability");
+      }
+      if (!std::isfinite(v) || v < 0 || v > 1)
+        fail(file, kv.second, field + "." + room + ": probability must be in [0, 1], got " + kv.second.Scalar());
+      p[static_cast<std::size_t>(it - kb_.rooms_.begin())] = v;
+      sum += v;
+    }
+    if (std::abs(sum - 1.0) > KnowledgeBase::kSumTolerance) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3f", sum);
+      fail(file, node, field + ": probabilities sum to " + std::string(buf) + ", expected 1 (within " +
+                           std::to_string(KnowledgeBase::kSumTolerance).substr(0, 4) + ")");
+    }
+    for (auto& v : p) v /= sum;
+    return p;
+  }
+
+  void add_explicit_phrase(const std::string& file, const YAML::Node& node, const std::string& field,
+                           const std::string& text, std::size_t index) {
+    const std::string phrase = normalize_phrase(text);
+    if (phrase.empty()) fail(file, node, field + ": \"" + text + "\" has no words");
+    const auto [it, inserted] = kb_.object_phrase_.emplace(phrase, index);
+    if (!inserted && it->second != index)
+      fail(file, node, field + ": \"" + text + "\" already names " + category_name(it->second));
+    explicit_.insert(phrase);
+    note_length(phrase);
+  }
+
+  // Regular plurals of every name; an explicit name always wins, and a plural two categories
+  // would generate (e.g. "glasses") is left out rather than guessed.
+  void add_generated_plurals() {
+    std::map<std::string, std::set<std::size_t>> generated;
+    for (const auto& [phrase, index] : kb_.object_phrase_)
+      for (const auto& p : plural_forms(phrase)) generated[p].insert(index);
+    for (const auto& [phrase, owners] : generated) {
+      if (explicit_.count(phrase) || owners.size() != 1) continue;
+      kb_.object_phrase_.emplace(phrase, *owners.begin());
+      note_length(phrase);
+    }
+  }
+
+  void load_meaningless(const Located& l) {
+    if (!l.node.IsSequence()) fail(l.file, l.node, "meaningless: expected a list of labels");
+    for (const auto& s : l.node) {
+      const std::string text = scalar(l.file, s, "meaningless");
+      const std::string phrase = normalize_phrase(text);
+      if (phrase.empty()) fail(l.file, s, "meaningless: \"" + text + "\" has no words");
+      if (const auto it = kb_.object_phrase_.find(phrase); it != kb_.object_phrase_.end() && explicit_.count(phrase))
+        fail(l.file, s, "meaningless: \"" + text + "\" is also a name of " + category_name(it->second));
+      kb_.meaningless_.insert(phrase);
+      for (const auto& p : plural_forms(phrase))
+        if (!kb_.object_phrase_.count(p)) kb_.meaningless_.insert(p);
+    }
+    // A generated plural that is also meaningless is dropped from the object names.
+    for (const auto& m : kb_.meaningless_) kb_.object_phrase_.erase(m);
+  }
+
+  void load_intents(const Located& l) {
+    if (!l.node.IsMap()) fail(l.file, l.node, "intents: expected a mapping category -> [phrases]");
+    for (const auto& kv : l.node) {
+      const std::string name = scalar(l.file, kv.first, "intents");
+      const auto cat = kb_.category_by_name_.find(name);
+      if (cat == kb_.category_by_name_.end())
+        fail(l.file, kv.first, "intents." + name + ": unknown category" + did_you_mean(name, names()));
+      if (!kv.second.IsSequence()) fail(l.file, kv.second, "intents." + name + ": expected a list of phrases");
+      for (const auto& s : kv.second) {
+        const std::string text = scalar(l.file, s, "intents." + name);
+        const std::string phrase = normalize_phrase(text);
+        if (phrase.empty()) fail(l.file, s, "intents." + name + ": \"" + text + "\" has no words");
+        if (const auto it = kb_.object_phrase_.find(phrase); it != kb_.object_phrase_.end())
+          fail(l.file, s, "intents." + name + ": \"" + text + "\" is an object name of " + category_name(it->second));
+        const auto [it, inserted] = kb_.intent_phrase_.emplace(phrase, cat->second);
+        if (!inserted && it->second != cat->second)
+          fail(l.file, s, "intents." + name + ": \"" + text + "\" is already an intent of " + category_name(it->second));
+        note_length(phrase);
+      }
+    }
+  }
+
+  void load_coupling(const Located& l) {
+    if (!l.node.IsSequence()) fail(l.file, l.node, "coupling: expected a list of [category, category, value]");
+    const std::size_t n = kb_.categories_.size();
+    for (const auto& entry : l.node) {
+      if (!entry.IsSequence() || entry.size() != 3)
+        fail(l.file, entry, "coupling: each entry is [category, category, value in -1..1]");
+      std::size_t ids[2];
+      for (std::size_t k = 0; k < 2; ++k) {
+        const std::string name = scalar(l.file, entry[k], "coupling");
+        const auto it = kb_.category_by_name_.find(name);
+        if (it == kb_.category_by_name_.end())
+          fail(l.file, entry[k], "coupling: unknown category \"" + name + "\"" + did_you_mean(name, names()));
+        ids[k] = it->second;
+      }
+      const std::string pair = category_name(ids[0]) + "-" + category_name(ids[1]);
+      if (ids[0] == ids[1]) fail(l.file, entry, "coupling: " + pair + ": a category is not coupled with itself");
+      double v = 0;
+      try {
+        v = entry[2].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(l.file, entry[2], "coupling: " + pair + ": expected a number");
+      }
+      if (!std::isfinite(v) || v < -1 || v > 1 || v == 0)
+        fail(l.file, entry[2], "coupling: " + pair + ": value must be in [-1, 1] and non-zero, got " + entry[2].Scalar());
+      double& slot = kb_.coupling_[ids[0] * n + ids[1]];
+      if (slot != 0) fail(l.file, entry, "coupling: " + pair + ": listed twice");
+      slot = v;
+      kb_.coupling_[ids[1] * n + ids[0]] = v;
+    }
+  }
+
+  void note_length(const std::string& phrase) {
+    const auto words = static_cast<std::size_t>(std::count(phrase.begin(), phrase.end(), ' ')) + 1;
+    kb_.max_phrase_words_ = std::max(kb_.max_phrase_words_, words);
+  }
+  const std::string& category_name(std::size_t i) const {
+    static const std::string pending = "(this category)";
+    return i < kb_.categories_.size() ? kb_.categories_[i].name : pending;
+  }
+  std::vector<std::string> names() const { return kb_.category_names(); }
+
+  KnowledgeBase kb_;
+  std::vector<Located> rooms_, objects_, coupling_, intents_, meaningless_;
+  std::set<std::string> explicit_;
+};
+
+KnowledgeBase KnowledgeBase::from_files(const std::vector<SourceFile>& files) {
+  return KnowledgeBaseLoader(files).take();
+}
+
+KnowledgeBase KnowledgeBase::load_embedded() {
+  std::vector<SourceFile> files;
+  for (const auto name : embedded_reasoning_data_names()) {
+    if (name.substr(0, 10) != "knowledge/" || name.size() < 5 || name.substr(name.size() - 5) != ".yaml") continue;
+    files.push_back({std::string(name), std::string(*embedded_reasoning_data(name))});
+  }
+  std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  if (files.empty()) throw Error("knowledge base: no data/knowledge/*.yaml compiled into the library (re-run cmake)");
+  return from_files(files);
+}
+
+KnowledgeBase KnowledgeBase::load_directory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw Error(dir.string() + ": knowledge directory not found");
+  std::vector<SourceFile> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+      files.push_back({entry.path().string(), read_file(entry.path())});
+  }
+  std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  if (files.empty()) throw Error(dir.string() + ": no *.yaml knowledge files");
+  return from_files(files);
+}
+
+std::shared_ptr<const KnowledgeBase> KnowledgeBase::embedded() {
+  static const std::shared_ptr<const KnowledgeBase> kb = std::make_shared<const KnowledgeBase>(load_embedded());
+  return kb;
+}
+
+std::vector<std::string> KnowledgeBase::category_names() const {
+  std::vector<std::string> out;
+  out.reserve(categories_.size());
+  for (const auto& c : categories_) out.push_back(c.name);
+  return out;
+}
+
+std::optional<std::size_t> KnowledgeBase::category_index(std::string_view canonical_name) const {
+  const auto it = category_by_name_.find(std::string(canonical_name));
+  if (it == category_by_name_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<std::size_t> KnowledgeBase::resolve(std::string_view text) const {
+  return resolve_normalized(normalize_phrase(text));
+}
+
+std::optional<std::size_t> KnowledgeBase::resolve_normalized(const std::string& phrase) const {
+  const auto it = object_phrase_.find(phrase);
+  if (it == object_phrase_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<std::size_t> KnowledgeBase::resolve_intent(const std::string& phrase) const {
+  const auto it = intent_phrase_.find(phrase);
+  if (it == intent_phrase_.end()) return std::nullopt;
+  return it->second;
+}
+
+bool KnowledgeBase::is_meaningless(std::string_view label) const {
+  return is_meaningless_normalized(normalize_phrase(label));
+}
+
+bool KnowledgeBase::is_meaningless_normalized(const std::string& phrase) const {
+  return meaningless_.count(phrase) > 0;
+}
+
+std::vector<std::string> KnowledgeBase::object_phrases() const {
+  std::vector<std::string> out;
+  out.reserve(object_phrase_.size());
+  for (const auto& [p, i] : object_phrase_) out.push_back(p);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace ssr::reasoning

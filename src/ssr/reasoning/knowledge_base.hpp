@@ -1,0 +1,83 @@
+#pragma once
+// The `kb` backend's commonsense knowledge (data/knowledge/*.yaml): room types, P(room | object)
+// for every object category, object-object functional coupling, names for parsing (synonyms,
+// plurals, multi-word names), intent phrases and labels with no navigational meaning.
+// Loading validates everything and throws ssr::Error "file:line: field: problem"; a loaded
+// KnowledgeBase is immutable and safe to share between threads.
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace ssr::reasoning {
+
+struct ObjectCategory {
+  std::string name;                    ///< canonical lower_snake_case, e.g. "tv_monitor"
+  std::vector<double> room_probability;  ///< P(room | object), indexed like KnowledgeBase::rooms(); sums to 1
+  std::vector<std::string> synonyms;   ///< as written in the file (normalized forms are indexed)
+};
+
+class KnowledgeBase {
+ public:
+  struct SourceFile {
+    std::string name;  ///< for error messages, e.g. "knowledge/objects.yaml"
+    std::string text;  ///< YAML
+  };
+
+  /// Relative tolerance on a room distribution's sum: within it the distribution is normalised,
+  /// outside it the file is rejected (a typo, not rounding).
+  static constexpr double kSumTolerance = 0.05;
+
+  /// Builds from YAML documents (merged; each needs an `about:` line saying how it was made).
+  static KnowledgeBase from_files(const std::vector<SourceFile>& files);
+  /// The knowledge base compiled into the library (data/knowledge/*.yaml).
+  static KnowledgeBase load_embedded();
+  /// Every *.yaml file in `dir` (sorted by name), for users who extend the knowledge base.
+  static KnowledgeBase load_directory(const std::filesystem::path& dir);
+  /// The embedded knowledge base, parsed once per process.
+  static std::shared_ptr<const KnowledgeBase> embedded();
+
+  const std::vector<std::string>& rooms() const { return rooms_; }
+  const std::vector<ObjectCategory>& categories() const { return categories_; }
+  std::vector<std::string> category_names() const;
+
+  /// Index of a canonical category name, exactly as spelled in categories().
+  std::optional<std::size_t> category_index(std::string_view canonical_name) const;
+  /// Category named by a whole label or phrase ("Couches", "tv_monitor", "fire extinguisher").
+  std::optional<std::size_t> resolve(std::string_view text) const;
+  /// Like resolve() but on an already normalized phrase (normalize_phrase()).
+  std::optional<std::size_t> resolve_normalized(const std::string& phrase) const;
+  /// Category meant by a normalized intent phrase ("wash my hands" -> sink).
+  std::optional<std::size_t> resolve_intent(const std::string& phrase) const;
+  bool is_meaningless(std::string_view label) const;
+  bool is_meaningless_normalized(const std::string& phrase) const;
+
+  /// Functional coupling in [-1, 1] between two categories (symmetric); 0 when not listed.
+  double coupling(std::size_t a, std::size_t b) const { return coupling_[a * categories_.size() + b]; }
+
+  /// Longest object name or intent phrase, in words (bounds the parser's phrase search).
+  std::size_t max_phrase_words() const { return max_phrase_words_; }
+  /// Every normalized object name (categories, synonyms, plurals), for "did you mean" suggestions.
+  std::vector<std::string> object_phrases() const;
+  /// Content hash of the source files: part of every cache key, so editing the KB invalidates it.
+  const std::string& version() const { return version_; }
+
+ private:
+  friend class KnowledgeBaseLoader;
+  std::vector<std::string> rooms_;
+  std::vector<ObjectCategory> categories_;
+  std::unordered_map<std::string, std::size_t> category_by_name_;
+  std::unordered_map<std::string, std::size_t> object_phrase_;  ///< normalized name -> category
+  std::unordered_map<std::string, std::size_t> intent_phrase_;  ///< normalized intent -> category
+  std::unordered_set<std::string> meaningless_;                 ///< normalized labels
+  std::vector<double> coupling_;                                ///< dense n x n
+  std::size_t max_phrase_words_ = 1;
+  std::string version_;
+};
+
+}  // namespace ssr::reasoning

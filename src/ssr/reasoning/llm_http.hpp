@@ -1,0 +1,55 @@
+#pragma once
+// Minimal HTTP client for OpenAI-compatible chat completions (libcurl). One POST per call with
+// connect and total timeouts always set (CURLOPT_NOSIGNAL, so it is safe in threads), bounded
+// retries with exponential backoff on connection errors, timeouts and HTTP 5xx (never on 4xx).
+// Expected failures are returned in ChatResult, never thrown. Thread-safe: no shared handles.
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace ssr::reasoning {
+
+struct LlmHttpOptions {
+  std::string url;                ///< full endpoint, e.g. http://127.0.0.1:8080/v1/chat/completions
+  std::string api_key;            ///< sent as "Authorization: Bearer <key>" when non-empty
+  double connect_timeout_s = 2.0;
+  double total_timeout_s = 20.0;  ///< per attempt
+  int max_retries = 2;            ///< extra attempts after the first
+  double retry_backoff_s = 0.25;  ///< delay before the first retry; doubles each time
+  bool is_valid(std::string* error) const;
+};
+
+/// Why a chat call did not produce an answer text.
+enum class LlmFailure { kNone, kConnect, kTimeout, kHttpServer, kHttpClient, kBadResponse };
+const char* to_string(LlmFailure failure);
+
+struct ChatResult {
+  LlmFailure failure = LlmFailure::kNone;
+  std::string content;       ///< choices[0].message.content when failure == kNone
+  std::string error;         ///< human-readable cause otherwise
+  long http_status = 0;      ///< last HTTP status seen (0 = none)
+  int attempts = 0;          ///< HTTP requests sent (first + retries)
+  int failed_attempts = 0;   ///< of those, how many failed
+  std::int64_t prompt_tokens = 0;      ///< summed over attempts, from the `usage` field
+  std::int64_t completion_tokens = 0;
+  double latency_ms = 0;     ///< wall time of all attempts and backoffs
+  bool ok() const { return failure == LlmFailure::kNone; }
+};
+
+class LlmHttpClient {
+ public:
+  /// Throws ssr::Error on invalid options.
+  explicit LlmHttpClient(LlmHttpOptions options);
+  /// Posts `body` (a chat-completions request) and extracts the first choice's message content.
+  ChatResult chat(const nlohmann::json& body) const;
+  const LlmHttpOptions& options() const { return options_; }
+
+ private:
+  LlmHttpOptions options_;
+};
+
+/// "{base}/chat/completions" without doubling the slash.
+std::string chat_completions_url(const std::string& base_url);
+
+}  // namespace ssr::reasoning

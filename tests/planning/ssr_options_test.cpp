@@ -1,0 +1,125 @@
+#include "ssr/planning/ssr/ssr_options.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ssr/core/config.hpp"
+#include "ssr/core/error.hpp"
+
+namespace ssr::planning::ssr_planner {
+namespace {
+
+std::string load_error(const std::string& yaml) {
+  try {
+    SsrOptions::from_yaml(load_yaml_text(yaml, "ssr.yaml"), "ssr.yaml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SsrOptions, DefaultsAreValid) {
+  std::string error;
+  EXPECT_TRUE(SsrOptions{}.is_valid(&error)) << error;
+  EXPECT_TRUE(SsrOptions{}.without_semantics().is_valid(&error)) << error;
+}
+
+TEST(SsrOptions, NullNodeGivesDefaults) {
+  const auto o = SsrOptions::from_yaml(YAML::Node(), "none");
+  EXPECT_EQ(o.lambda1, SsrOptions{}.lambda1);
+  EXPECT_EQ(o.coverage_cells, SsrOptions{}.coverage_cells);
+}
+
+TEST(SsrOptions, ShippedConfigEqualsTheDefaults) {
+  const YAML::Node node = embedded_config_yaml("ssr.yaml");
+  const SsrOptions o = SsrOptions::from_yaml(node, "configs/ssr.yaml");
+  const SsrOptions d;
+  // Every key in the file must equal the in-class default (the file documents them).
+  EXPECT_EQ(o.use_semantics, d.use_semantics);
+  EXPECT_EQ(o.use_coverage_memory, d.use_coverage_memory);
+  EXPECT_EQ(o.use_two_phase_search, d.use_two_phase_search);
+  EXPECT_EQ(o.replan_period_s, d.replan_period_s);
+  EXPECT_EQ(o.local_horizon_size, d.local_horizon_size);
+  EXPECT_EQ(o.viewpoint_samples, d.viewpoint_samples);
+  EXPECT_EQ(o.lambda1, d.lambda1);
+  EXPECT_EQ(o.lambda2, d.lambda2);
+  EXPECT_EQ(o.sensor_range, d.sensor_range);
+  EXPECT_EQ(o.coverage_rays, d.coverage_rays);
+  EXPECT_EQ(o.unknown_depth, d.unknown_depth);
+  EXPECT_EQ(o.semantic_radius, d.semantic_radius);
+  EXPECT_EQ(o.semantic_saturation, d.semantic_saturation);
+  EXPECT_EQ(o.screening_threshold, d.screening_threshold);
+  EXPECT_EQ(o.min_marginal_score, d.min_marginal_score);
+  EXPECT_EQ(o.max_final_viewpoints, d.max_final_viewpoints);
+  EXPECT_EQ(o.tsp_time_budget_ms, d.tsp_time_budget_ms);
+  EXPECT_EQ(o.tsp_max_iterations, d.tsp_max_iterations);
+  EXPECT_EQ(o.waypoint_spacing, d.waypoint_spacing);
+  EXPECT_EQ(o.viewpoint_reached, d.viewpoint_reached);
+  EXPECT_EQ(o.subregion_size, d.subregion_size);
+  EXPECT_EQ(o.r_xy, d.r_xy);
+  EXPECT_EQ(o.phase_one_threshold, d.phase_one_threshold);
+  EXPECT_EQ(o.activation_threshold, d.activation_threshold);
+  EXPECT_EQ(o.region_switch_margin, d.region_switch_margin);
+  EXPECT_EQ(o.global_samples_per_region, d.global_samples_per_region);
+  EXPECT_EQ(o.global_regions_per_cycle, d.global_regions_per_cycle);
+  EXPECT_EQ(o.semantic_alpha, d.semantic_alpha);
+  EXPECT_EQ(o.min_relevance, d.min_relevance);
+  EXPECT_EQ(o.coverage_cells, d.coverage_cells);
+  EXPECT_EQ(o.fov_radius, d.fov_radius);
+  EXPECT_EQ(o.fov_angle_deg, d.fov_angle_deg);
+  EXPECT_EQ(o.coverage_tau, d.coverage_tau);
+  EXPECT_EQ(o.heading_min_displacement, d.heading_min_displacement);
+  EXPECT_EQ(o.confirm_confidence, d.confirm_confidence);
+  EXPECT_EQ(o.confirm_sightings, d.confirm_sightings);
+  EXPECT_EQ(o.confirm_cluster_radius, d.confirm_cluster_radius);
+  EXPECT_EQ(o.approach_distance, d.approach_distance);
+  EXPECT_EQ(o.stop_distance, d.stop_distance);
+  EXPECT_EQ(o.occupancy.resolution, d.occupancy.resolution);
+  EXPECT_EQ(o.occupancy.floor_z, d.occupancy.floor_z);
+  EXPECT_EQ(o.occupancy.obstacle_min_z, d.occupancy.obstacle_min_z);
+  EXPECT_EQ(o.occupancy.obstacle_max_z, d.occupancy.obstacle_max_z);
+  EXPECT_EQ(o.occupancy.max_range, d.occupancy.max_range);
+  EXPECT_EQ(o.occupancy.robot_radius, d.occupancy.robot_radius);
+  // ... and the file lists every key: 39 flat keys + the occupancy section (6 keys).
+  EXPECT_EQ(node.size(), 40u);
+  EXPECT_EQ(node["occupancy"].size(), 6u);
+}
+
+TEST(SsrOptions, OverridesApply) {
+  YAML::Node node = embedded_config_yaml("ssr.yaml");
+  apply_override(node, "lambda2=0");
+  apply_override(node, "use_coverage_memory=false");
+  apply_override(node, "occupancy.robot_radius=0.25");
+  const auto o = SsrOptions::from_yaml(node, "configs/ssr.yaml");
+  EXPECT_EQ(o.lambda2, 0.0);
+  EXPECT_FALSE(o.use_coverage_memory);
+  EXPECT_EQ(o.occupancy.robot_radius, 0.25);
+}
+
+TEST(SsrOptions, UnknownKeyIsRejectedWithSuggestion) {
+  EXPECT_EQ(load_error("lambda3: 1"), "ssr.yaml: lambda3: unknown key (did you mean lambda1?)");
+  EXPECT_NE(load_error("occupancy: {resolutoin: 0.1}").find("occupancy.resolutoin: unknown key"), std::string::npos);
+}
+
+TEST(SsrOptions, BadValuesGiveClearMessages) {
+  EXPECT_EQ(load_error("coverage_tau: 1.5"), "ssr.yaml: coverage_tau must be in [0, 1], got 1.5");
+  EXPECT_EQ(load_error("lambda1: -1"), "ssr.yaml: lambda1 must be >= 0, got -1");
+  EXPECT_EQ(load_error("lambda1: 0\nlambda2: 0"), "ssr.yaml: lambda1 + lambda2 must be > 0, got both 0");
+  EXPECT_EQ(load_error("coverage_cells: 0"), "ssr.yaml: coverage_cells must be >= 1, got 0");
+  EXPECT_EQ(load_error("r_xy: 0"), "ssr.yaml: r_xy must be > 0, got 0");
+  EXPECT_EQ(load_error("min_relevance: 0"),
+            "ssr.yaml: min_relevance (I_target) must be > 0 (the paper: never zero), got 0");
+  EXPECT_NE(load_error("viewpoint_samples: many").find("viewpoint_samples: cannot be read as an integer"),
+            std::string::npos);
+  EXPECT_NE(load_error("occupancy: {resolution: 5}").find("occupancy.resolution must be in (0, 1]"),
+            std::string::npos);
+}
+
+TEST(SsrOptions, WithoutSemanticsIsTheTareAblation) {
+  const auto t = SsrOptions{}.without_semantics();
+  EXPECT_FALSE(t.use_semantics);
+  EXPECT_EQ(t.lambda2, 0.0);
+  EXPECT_EQ(t.lambda1, SsrOptions{}.lambda1);
+}
+
+}  // namespace
+}  // namespace ssr::planning::ssr_planner
