@@ -15,11 +15,13 @@ replan_period_s: 0.5         # new plan at most every this many seconds of obser
 local_horizon_size: 10.0     # side of the square local horizon around the robot [m] (TARE: 30 indoor, 6 Matterport-scale)
 viewpoint_samples: 120       # random viewpoint candidates per cycle in traversable known-free cells
 lambda1: 1.0                 # λ1: weight of S_cov (normalised to [0, 1])
-lambda2: 1.0                 # λ2: weight of S_sem-density (normalised to [0, 1])
+lambda2: 0.2                 # λ2: weight of S_sem-density (normalised to [0, 1]); tuned on 24 episodes
 sensor_range: 4.0            # range of the 2D visibility rays that count S_cov = N_unobserved(v) [m]
 coverage_rays: 120           # number of rays cast around each viewpoint for S_cov
 unknown_depth: 1.0           # a ray counts unknown cells for at most this far into unknown space [m]
+min_coverage_cells: 3        # a viewpoint that sees fewer unobserved cells than this has no exploration value
 semantic_radius: 1.5         # r: radius of the (infinitely tall) semantic-density cylinder [m]
+effective_relevance: 0.2     # semantic points with relevance >= this count in S_sem-density ("effective")
 semantic_saturation: 8.0     # S_sem-density normaliser: this many effective semantic points score 1
 screening_threshold: 0.05    # stage-1 screening: drop candidates with S_viewpoint below this
 min_marginal_score: 0.05     # stage-2 greedy coverage: stop when a pick adds less than this
@@ -30,33 +32,37 @@ tsp_time_budget_ms: 5.0      # wall-time cap on the 2-opt / Or-opt improvement o
 tsp_max_iterations: 2000     # cap on improvement passes
 waypoint_spacing: 0.5        # Command.path keeps a waypoint at least every this many metres
 viewpoint_reached: 0.5       # a viewpoint this close to the robot counts as visited [m]
+waypoint_reached: 0.3        # an intermediate waypoint this close to the robot is dropped [m]
+global_max_distance: 60.0    # path-distance bound of the robot's distance field (global paths) [m]
+stuck_cycles: 20             # no progress to a goal (or no motion at all) for this many cycles: give the goal up
 
 # --- region level (§III-C) ---
 subregion_size: 4.0          # side of one square sub-region C_i [m]
 r_xy: 2.0                    # r_xy: Gaussian neighbourhood radius of a viewpoint; σ = (√2/2)·r_xy
 phase_one_threshold: 0.8     # phase one: a point inside the region's circumcircle stronger than this decides at once
 activation_threshold: 0.05   # S̄_C above this activates C_i (joins the to-explore list)
+region_semantic_weight: 1.0  # weight of the region semantic score in S̄_C = Σ S_viewpoint + w·S̄_v (paper: 1)
 region_switch_margin: 0.2    # hysteresis: switch target region only if another scores this fraction higher
 global_samples_per_region: 4 # viewpoints sampled per region outside the local horizon (TARE's global layer)
 global_regions_per_cycle: 8  # regions outside the horizon re-scored per cycle (round robin)
 
 # --- semantic cloud (§III-B) ---
-semantic_alpha: 1.0          # α: dynamic relevance parameter in max(α·S_s, I_target)
-min_relevance: 0.05          # I_target: minimum relevance of a semantic point (never zero)
+semantic_alpha: 0.2          # α in P = {(x, y, z, max(α·S_s, I_target))}: S_s detection confidence, I_target label relevance
 
 # --- coverage memory (§III-D) ---
 coverage_cells: 8            # N: every sub-region has N×N coverage cells
 fov_radius: 3.0              # R: radius of the planar FOV sector [m]
 fov_angle_deg: 87.0          # α: opening angle of the FOV sector [deg] (RealSense D435i)
-coverage_tau: 0.7            # τ: cov = |S_seen| / N² >= τ when leaving -> worthless
+coverage_tau: 0.4            # τ (tuned on 24 episodes): cov = |S_seen| / N² >= τ when leaving -> worthless
 heading_min_displacement: 0.05  # heading h_t from the last two positions; below this displacement reuse the previous one [m]
 
 # --- goal confirmation and approach ---
 confirm_confidence: 0.5      # c_min: a target detection counts if its confidence is at least this
-confirm_sightings: 2         # k: confident sightings (cycles) of one object needed to confirm it
+confirm_sightings: 3         # k: confident sightings (cycles) of one object needed to confirm it
 confirm_cluster_radius: 1.0  # sightings within this distance are the same object [m]
 approach_distance: 0.8       # go to a traversable cell within this distance of the object [m] (success: 1.0)
 stop_distance: 0.8           # stop once within this distance of the object [m]
+approach_give_up_cycles: 40  # replans without a path to the confirmed object before it is abandoned
 
 # --- the planner's occupancy map ---
 occupancy:
@@ -66,3 +72,25 @@ occupancy:
   obstacle_max_z: 1.2        # ... up to floor_z + this
   max_range: 20.0            # lidar returns farther than this are ignored [m]
   robot_radius: 0.18         # inflation radius for traversability [m]
+  inflation_margin: 0.05     # added to robot_radius (a hit can lie anywhere in its cell) [m]
+  hit_evidence: 3            # evidence added by a scan that hits a cell
+  miss_evidence: 1           # evidence removed by a scan whose rays cross a cell without a hit
+  max_evidence: 6            # upper clamp of a cell's evidence
+  min_evidence: -2           # lower clamp of a cell's evidence
+  clear_height_tolerance: 0.02  # a miss clears an occupied cell only within this height of its hits [m]
+
+# --- A* on the planner's map ---
+path:
+  unknown_is_traversable: false  # never plan through unknown space
+  snap_radius: 0.5           # a blocked start/goal moves to the nearest enterable cell within this [m]
+  simplify: true             # string-pull the cell path into sparse waypoints
+  max_expansions: 4000000    # search budget (node expansions)
+  time_budget_s: 0.0         # search budget (seconds, 0 = none)
+
+# --- spatiotemporal buffer of detections (§III-A) ---
+semantic_buffer:
+  cell_size: 0.1             # hash key k = (floor(x/0.1), floor(y/0.1))
+  window_seconds: 10.0       # sliding window; the planner's semantic map keeps each cell's best detection beyond it
+  window_frames: 0           # window in frames (0 = no limit)
+  min_confidence: 0.0        # detections below this are ignored
+  keep_per_label: false      # one best detection per cell (paper) instead of per (cell, label)

@@ -18,7 +18,9 @@ endfunction()
 
 ssr_test_suite(core DEPS ssr_core)
 ssr_test_suite(mapping DEPS ssr_mapping)
-ssr_test_suite(reasoning DEPS ssr_reasoning)
+# The openai backend tests start a local server (cpp-httplib; Debian ships it as a compiled library).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+ssr_test_suite(reasoning DEPS ssr_reasoning PkgConfig::HTTPLIB)
 ssr_test_suite(planning DEPS ssr_planning)
 ssr_test_suite(sim DEPS ssr_sim)
 ssr_test_suite(eval DEPS ssr_eval)

@@ -8,6 +8,9 @@
 namespace ssr::planning::ssr_planner {
 namespace {
 
+// Flat keys of SsrOptions; update with the struct (the test then checks configs/ssr.yaml lists them).
+constexpr std::size_t kSsrKeyCount = 45;
+
 std::string load_error(const std::string& yaml) {
   try {
     SsrOptions::from_yaml(load_yaml_text(yaml, "ssr.yaml"), "ssr.yaml");
@@ -45,7 +48,9 @@ TEST(SsrOptions, ShippedConfigEqualsTheDefaults) {
   EXPECT_EQ(o.sensor_range, d.sensor_range);
   EXPECT_EQ(o.coverage_rays, d.coverage_rays);
   EXPECT_EQ(o.unknown_depth, d.unknown_depth);
+  EXPECT_EQ(o.min_coverage_cells, d.min_coverage_cells);
   EXPECT_EQ(o.semantic_radius, d.semantic_radius);
+  EXPECT_EQ(o.effective_relevance, d.effective_relevance);
   EXPECT_EQ(o.semantic_saturation, d.semantic_saturation);
   EXPECT_EQ(o.screening_threshold, d.screening_threshold);
   EXPECT_EQ(o.min_marginal_score, d.min_marginal_score);
@@ -54,15 +59,19 @@ TEST(SsrOptions, ShippedConfigEqualsTheDefaults) {
   EXPECT_EQ(o.tsp_max_iterations, d.tsp_max_iterations);
   EXPECT_EQ(o.waypoint_spacing, d.waypoint_spacing);
   EXPECT_EQ(o.viewpoint_reached, d.viewpoint_reached);
+  EXPECT_EQ(o.waypoint_reached, d.waypoint_reached);
+  EXPECT_EQ(o.global_max_distance, d.global_max_distance);
+  EXPECT_EQ(o.stuck_cycles, d.stuck_cycles);
+  EXPECT_EQ(o.approach_give_up_cycles, d.approach_give_up_cycles);
   EXPECT_EQ(o.subregion_size, d.subregion_size);
   EXPECT_EQ(o.r_xy, d.r_xy);
   EXPECT_EQ(o.phase_one_threshold, d.phase_one_threshold);
   EXPECT_EQ(o.activation_threshold, d.activation_threshold);
+  EXPECT_EQ(o.region_semantic_weight, d.region_semantic_weight);
   EXPECT_EQ(o.region_switch_margin, d.region_switch_margin);
   EXPECT_EQ(o.global_samples_per_region, d.global_samples_per_region);
   EXPECT_EQ(o.global_regions_per_cycle, d.global_regions_per_cycle);
   EXPECT_EQ(o.semantic_alpha, d.semantic_alpha);
-  EXPECT_EQ(o.min_relevance, d.min_relevance);
   EXPECT_EQ(o.coverage_cells, d.coverage_cells);
   EXPECT_EQ(o.fov_radius, d.fov_radius);
   EXPECT_EQ(o.fov_angle_deg, d.fov_angle_deg);
@@ -79,9 +88,18 @@ TEST(SsrOptions, ShippedConfigEqualsTheDefaults) {
   EXPECT_EQ(o.occupancy.obstacle_max_z, d.occupancy.obstacle_max_z);
   EXPECT_EQ(o.occupancy.max_range, d.occupancy.max_range);
   EXPECT_EQ(o.occupancy.robot_radius, d.occupancy.robot_radius);
-  // ... and the file lists every key: 39 flat keys + the occupancy section (6 keys).
-  EXPECT_EQ(node.size(), 40u);
-  EXPECT_EQ(node["occupancy"].size(), 6u);
+  EXPECT_EQ(o.occupancy.inflation_margin, d.occupancy.inflation_margin);
+  EXPECT_EQ(o.occupancy.hit_evidence, d.occupancy.hit_evidence);
+  EXPECT_EQ(o.occupancy.miss_evidence, d.occupancy.miss_evidence);
+  EXPECT_EQ(o.occupancy.max_evidence, d.occupancy.max_evidence);
+  EXPECT_EQ(o.occupancy.min_evidence, d.occupancy.min_evidence);
+  EXPECT_EQ(o.occupancy.clear_height_tolerance, d.occupancy.clear_height_tolerance);
+  // ... and the file lists every planner key (kSsrKeyCount flat keys + the occupancy section).
+  EXPECT_EQ(o.path.snap_radius, d.path.snap_radius);
+  EXPECT_EQ(o.path.max_expansions, d.path.max_expansions);
+  EXPECT_EQ(o.semantic_buffer.window_seconds, d.semantic_buffer.window_seconds);
+  EXPECT_EQ(o.semantic_buffer.cell_size, d.semantic_buffer.cell_size);
+  EXPECT_EQ(node.size(), kSsrKeyCount + 3);  // + sections occupancy, path, semantic_buffer
 }
 
 TEST(SsrOptions, OverridesApply) {
@@ -106,8 +124,7 @@ TEST(SsrOptions, BadValuesGiveClearMessages) {
   EXPECT_EQ(load_error("lambda1: 0\nlambda2: 0"), "ssr.yaml: lambda1 + lambda2 must be > 0, got both 0");
   EXPECT_EQ(load_error("coverage_cells: 0"), "ssr.yaml: coverage_cells must be >= 1, got 0");
   EXPECT_EQ(load_error("r_xy: 0"), "ssr.yaml: r_xy must be > 0, got 0");
-  EXPECT_EQ(load_error("min_relevance: 0"),
-            "ssr.yaml: min_relevance (I_target) must be > 0 (the paper: never zero), got 0");
+  EXPECT_EQ(load_error("semantic_alpha: 2"), "ssr.yaml: semantic_alpha must be in [0, 1], got 2");
   EXPECT_NE(load_error("viewpoint_samples: many").find("viewpoint_samples: cannot be read as an integer"),
             std::string::npos);
   EXPECT_NE(load_error("occupancy: {resolution: 5}").find("occupancy.resolution must be in (0, 1]"),

@@ -124,17 +124,20 @@ std::string summary_to_markdown(const std::vector<PlannerSummary>& summaries) {
     for (const auto& [cat, c] : s.categories) categories.insert(cat);
   }
   md += "\n## Success rate (%) per goal category\n\n| Method |";
-  for (const auto& c : categories) md += " " + c + " |";
+  for (const auto& c : categories) md.append(" ").append(c).append(" |");
   md += "\n|---|";
   for (std::size_t i = 0; i < categories.size(); ++i) md += "---:|";
   md += "\n";
   for (const auto& s : summaries) {
-    md += "| " + s.planner + " |";
+    md.append("| ").append(s.planner).append(" |");
     for (const auto& c : categories) {
       const auto it = s.categories.find(c);
-      md += it == s.categories.end() ? " - |"
-                                     : " " + fixed(100.0 * it->second.sr, 1) + " (" +
-                                           std::to_string(it->second.episodes) + ") |";
+      if (it == s.categories.end()) {
+        md.append(" - |");
+      } else {
+        md.append(" ").append(fixed(100.0 * it->second.sr, 1)).append(" (");
+        md.append(std::to_string(it->second.episodes)).append(") |");
+      }
     }
     md += "\n";
   }

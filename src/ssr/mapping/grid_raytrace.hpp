@@ -20,9 +20,10 @@ struct Axis {
   double t_max = 0;  ///< segment parameter of the next cell boundary on this axis
   double t_delta = 0;
 
-  Axis(double from, double to, double inv_res) {
-    const double g0 = from * inv_res;
-    const double g1 = to * inv_res;
+  // Divides (rather than multiplying by 1/res) so cells agree exactly with OccupancyGrid::to_index.
+  Axis(double from, double to, double resolution) {
+    const double g0 = from / resolution;
+    const double g1 = to / resolution;
     cell = static_cast<int>(std::floor(g0));
     end = static_cast<int>(std::floor(g1));
     const double d = g1 - g0;
@@ -52,9 +53,8 @@ struct Axis {
 /// Returns false if stopped early.
 template <typename Visit>
 bool trace_segment(const Vec2& a, const Vec2& b, double resolution, Visit&& visit) {
-  const double inv_res = 1.0 / resolution;
-  raytrace_detail::Axis ax(a.x, b.x, inv_res);
-  raytrace_detail::Axis ay(a.y, b.y, inv_res);
+  raytrace_detail::Axis ax(a.x, b.x, resolution);
+  raytrace_detail::Axis ay(a.y, b.y, resolution);
   const int steps = std::abs(ax.end - ax.cell) + std::abs(ay.end - ay.cell);
   double t = 0.0;
   for (int k = 0; k < steps; ++k) {
@@ -76,9 +76,8 @@ bool trace_segment(const Vec2& a, const Vec2& b, double resolution, Visit&& visi
 template <typename Visit>
 bool trace_supercover(const Vec2& a, const Vec2& b, double resolution, Visit&& visit,
                       double corner_epsilon = 1e-9) {
-  const double inv_res = 1.0 / resolution;
-  raytrace_detail::Axis ax(a.x, b.x, inv_res);
-  raytrace_detail::Axis ay(a.y, b.y, inv_res);
+  raytrace_detail::Axis ax(a.x, b.x, resolution);
+  raytrace_detail::Axis ay(a.y, b.y, resolution);
   int steps = std::abs(ax.end - ax.cell) + std::abs(ay.end - ay.cell);
   while (steps > 0) {
     if (!visit(CellIndex{ax.cell, ay.cell})) return false;

@@ -17,20 +17,22 @@ namespace {
 /// O(log(distance)) times.
 constexpr int kGrowthChunk = 32;
 /// Refuse to allocate absurd grids (a bad pose far from the origin would otherwise exhaust memory).
-constexpr std::size_t kMaxCells = std::size_t{1} << 28;
+constexpr std::size_t kMaxCells = std::size_t{1}
+                                  << 24;  // 16.7 M cells, ~220 MB; 410 m square at 0.1 m
 
 int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 template <typename T>
-void regrid(std::vector<T>& data, T fill, CellIndex old_min, int old_w, int old_h, CellIndex new_min,
-            int new_w, int new_h) {
+void regrid(std::vector<T>& data, T fill, CellIndex old_min, int old_w, int old_h,
+            CellIndex new_min, int new_w, int new_h) {
   std::vector<T> out(static_cast<std::size_t>(new_w) * static_cast<std::size_t>(new_h), fill);
   for (int y = 0; y < old_h; ++y) {
     const auto src = data.begin() + static_cast<std::ptrdiff_t>(y) * old_w;
     const std::size_t dst_row = static_cast<std::size_t>(y + old_min.y - new_min.y);
     const std::size_t dst_col = static_cast<std::size_t>(old_min.x - new_min.x);
     std::copy(src, src + old_w,
-              out.begin() + static_cast<std::ptrdiff_t>(dst_row * static_cast<std::size_t>(new_w) + dst_col));
+              out.begin() +
+                  static_cast<std::ptrdiff_t>(dst_row * static_cast<std::size_t>(new_w) + dst_col));
   }
   data.swap(out);
 }
@@ -59,25 +61,6 @@ Vec2 OccupancyGrid::to_world(const CellIndex& c) const {
   return {(c.x + 0.5) * options_.resolution, (c.y + 0.5) * options_.resolution};
 }
 
-bool OccupancyGrid::contains(const CellIndex& c) const {
-  return c.x >= min_.x && c.x <= max_.x && c.y >= min_.y && c.y <= max_.y;
-}
-
-CellState OccupancyGrid::state(const CellIndex& c) const {
-  return contains(c) ? cells_[offset(c)] : CellState::kUnknown;
-}
-
-bool OccupancyGrid::is_traversable(const CellIndex& c) const {
-  if (!contains(c)) return false;
-  const std::size_t off = offset(c);
-  return cells_[off] == CellState::kFree && occupied_neighbours_[off] == 0;
-}
-
-bool OccupancyGrid::is_clear_of_obstacles(const CellIndex& c) const {
-  // Outside the grid nothing is occupied within the inflation radius (the grid is padded by it).
-  return !contains(c) || occupied_neighbours_[offset(c)] == 0;
-}
-
 void OccupancyGrid::grow_to_include(const CellIndex& lo_in, const CellIndex& hi_in) {
   // Pad by the inflation radius so inflation counts never need cells outside the grid.
   const int pad = inflation_cells_ + 1;
@@ -96,14 +79,16 @@ void OccupancyGrid::grow_to_include(const CellIndex& lo_in, const CellIndex& hi_
     nmax.x = hi.x > max_.x ? std::max(hi.x, max_.x + w / 2) : max_.x;
     nmax.y = hi.y > max_.y ? std::max(hi.y, max_.y + h / 2) : max_.y;
   }
-  nmin = {floor_div(nmin.x, kGrowthChunk) * kGrowthChunk, floor_div(nmin.y, kGrowthChunk) * kGrowthChunk};
+  nmin = {floor_div(nmin.x, kGrowthChunk) * kGrowthChunk,
+          floor_div(nmin.y, kGrowthChunk) * kGrowthChunk};
   nmax = {(floor_div(nmax.x, kGrowthChunk) + 1) * kGrowthChunk - 1,
           (floor_div(nmax.y, kGrowthChunk) + 1) * kGrowthChunk - 1};
   const int new_w = nmax.x - nmin.x + 1;
   const int new_h = nmax.y - nmin.y + 1;
   if (static_cast<std::size_t>(new_w) * static_cast<std::size_t>(new_h) > kMaxCells) {
-    throw Error("OccupancyGrid: growing to cells [" + std::to_string(nmin.x) + ", " + std::to_string(nmax.x) +
-                "] x [" + std::to_string(nmin.y) + ", " + std::to_string(nmax.y) +
+    throw Error("OccupancyGrid: growing to cells [" + std::to_string(nmin.x) + ", " +
+                std::to_string(nmax.x) + "] x [" + std::to_string(nmin.y) + ", " +
+                std::to_string(nmax.y) +
                 "] exceeds the size limit (is the pose or a point far from the origin?)");
   }
   const int old_w = empty ? 0 : width();
@@ -152,8 +137,12 @@ void OccupancyGrid::set_cell(const CellIndex& c, CellState s) {
   const std::size_t off = offset(c);
   set_state(off, c, s);
   switch (s) {
-    case CellState::kUnknown: evidence_[off] = 0; break;
-    case CellState::kFree: evidence_[off] = static_cast<std::int8_t>(options_.min_evidence); break;
+    case CellState::kUnknown:
+      evidence_[off] = 0;
+      break;
+    case CellState::kFree:
+      evidence_[off] = static_cast<std::int8_t>(options_.min_evidence);
+      break;
     case CellState::kOccupied:
       evidence_[off] = static_cast<std::int8_t>(options_.max_evidence);
       // Hit heights unknown: treat it as a full-height obstacle, so any ray through the band

@@ -15,11 +15,12 @@
 //    that has risen above the robot's height says nothing about obstacles below it);
 //  - a cell gets at most one update per scan and hits win over misses within a scan, so the result
 //    does not depend on the order of the points;
-//  - occupancy is integer evidence with clamping (hit_evidence / miss_evidence): one hit makes a cell
+//  - occupancy is integer evidence with clamping (hit_evidence / miss_evidence): one hit makes a
+//  cell
 //    occupied at once, a confirmed wall needs several scans of contradicting rays to disappear;
 //  - a miss only counts against an occupied cell if the ray crosses that cell within
 //    clear_height_tolerance of the heights at which the cell was hit, so rays passing over or under
-//    a table do not erase the table.
+//    a table do not erase the table, and not within contradiction_margin of the ray's return.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -41,13 +42,20 @@ struct OccupancyOptions {
   /// Added to robot_radius for inflation: a hit can lie anywhere in its cell, so distances between
   /// cell centres underestimate clearance by up to half a cell diagonal.
   double inflation_margin = 0.05;
-  int hit_evidence = 3;   ///< evidence added by a scan that hits a cell (occupied when evidence > 0)
-  int miss_evidence = 1;  ///< evidence removed by a scan whose rays cross a cell without hitting it
-  int max_evidence = 6;   ///< upper clamp: a confirmed wall needs max_evidence miss scans to vanish
-  int min_evidence = -2;  ///< lower clamp: keep > -hit_evidence so one hit on free space is an obstacle
-  /// A miss lowers an occupied cell's evidence only if the ray crosses the cell within this distance
-  /// of the height range at which the cell was hit.
-  double clear_height_tolerance = 0.1;
+  /// Occupancy evidence per cell, integer and clamped; a cell is occupied when evidence > 0.
+  int hit_evidence = 3;   ///< added by a scan that hits the cell
+  int miss_evidence = 1;  ///< removed by a scan whose rays cross the cell without hitting it
+  int max_evidence = 6;   ///< upper clamp: a confirmed wall needs 6 contradicting scans to vanish
+  int min_evidence = -2;  ///< lower clamp, > -hit_evidence: one hit on free space is an obstacle
+  /// A miss lowers an occupied cell's evidence only if the ray crosses the cell within this
+  /// distance of the height range at which the cell was hit. Keep it small: a ray passing just
+  /// under a table top says nothing about the top, so a large tolerance erodes thin obstacles.
+  double clear_height_tolerance = 0.02;
+  /// A ray never lowers the evidence of occupied cells within this distance (on the floor plane)
+  /// of its return: rays approach the surface they hit, and the cells just before it, at grazing
+  /// heights (e.g. a ray rising to a table's underside passes the next cell just below the top).
+  /// Unknown cells there are still marked free.
+  double contradiction_margin = 0.15;
   bool is_valid(std::string* error) const;
   /// Inflation radius in metres (robot_radius + inflation_margin).
   double inflation_radius() const { return robot_radius + inflation_margin; }
@@ -60,14 +68,14 @@ struct FrontierCluster {
 
 /// What one call to integrate() did (for stats and tests).
 struct ScanUpdateStats {
-  std::size_t points = 0;          ///< points given
-  std::size_t rejected = 0;        ///< non-finite points, skipped
-  std::size_t hits = 0;            ///< points in the obstacle band within max_range
-  std::size_t floor_returns = 0;   ///< points below the band
-  std::size_t high_returns = 0;    ///< points above the band
-  std::size_t truncated = 0;       ///< points beyond max_range (cleared up to max_range)
-  std::size_t cells_touched = 0;   ///< distinct cells updated
-  std::size_t cells_changed = 0;   ///< cells whose state changed
+  std::size_t points = 0;         ///< points given
+  std::size_t rejected = 0;       ///< non-finite points, skipped
+  std::size_t hits = 0;           ///< points in the obstacle band within max_range
+  std::size_t floor_returns = 0;  ///< points below the band
+  std::size_t high_returns = 0;   ///< points above the band
+  std::size_t truncated = 0;      ///< points beyond max_range (cleared up to max_range)
+  std::size_t cells_touched = 0;  ///< distinct cells updated
+  std::size_t cells_changed = 0;  ///< cells whose state changed
 };
 
 class OccupancyGrid {
@@ -80,23 +88,36 @@ class OccupancyGrid {
   ScanUpdateStats integrate(const Vec3& sensor_origin, const PointCloud& points_world);
   /// Marks the robot's footprint free (a robot stands on free floor).
   void mark_free_disc(const Vec2& center, double radius);
-  /// Sets one cell's state directly (evidence set to the clamp of that state; for tests and priors).
+  /// Sets one cell's state directly (evidence set to the clamp of that state; for tests and
+  /// priors).
   void set_cell(const CellIndex& c, CellState s);
 
   const OccupancyOptions& options() const { return options_; }
   double resolution() const { return options_.resolution; }
   CellIndex to_index(const Vec2& p) const;
   Vec2 to_world(const CellIndex& c) const;  ///< cell centre
-  bool contains(const CellIndex& c) const;
-  CellState state(const CellIndex& c) const;  ///< kUnknown outside the grid
+  bool contains(const CellIndex& c) const {
+    return c.x >= min_.x && c.x <= max_.x && c.y >= min_.y && c.y <= max_.y;
+  }
+  /// kUnknown outside the grid.
+  CellState state(const CellIndex& c) const {
+    return contains(c) ? cells_[offset(c)] : CellState::kUnknown;
+  }
   /// Known free and farther than inflation_radius() from every occupied cell centre. O(1).
-  bool is_traversable(const CellIndex& c) const;
-  /// No occupied cell within inflation_radius() (whatever the cell's own state). O(1).
-  bool is_clear_of_obstacles(const CellIndex& c) const;
+  bool is_traversable(const CellIndex& c) const {
+    if (!contains(c)) return false;
+    const std::size_t off = offset(c);
+    return cells_[off] == CellState::kFree && occupied_neighbours_[off] == 0;
+  }
+  /// No occupied cell within inflation_radius() (whatever the cell's own state). O(1). Outside the
+  /// grid nothing is occupied within the radius (the grid is padded by it).
+  bool is_clear_of_obstacles(const CellIndex& c) const {
+    return !contains(c) || occupied_neighbours_[offset(c)] == 0;
+  }
   /// Free cell with at least one unknown 4-neighbour.
   bool is_frontier(const CellIndex& c) const;
 
-  CellIndex min_index() const { return min_; }   ///< inclusive bounds of the allocated grid
+  CellIndex min_index() const { return min_; }  ///< inclusive bounds of the allocated grid
   CellIndex max_index() const { return max_; }
   int width() const { return max_.x - min_.x + 1; }
   int height() const { return max_.y - min_.y + 1; }
@@ -120,7 +141,7 @@ class OccupancyGrid {
   void set_state(std::size_t off, const CellIndex& c, CellState s);
   void update_inflation_around(const CellIndex& c, int delta);
   void touch_hit(const CellIndex& c, double z);
-  void touch_miss(const CellIndex& c, double z_lo, double z_hi);
+  void touch_miss(const CellIndex& c, double z_lo, double z_hi, bool may_contradict);
   void apply_scan(ScanUpdateStats& stats);
   double height_quantum() const;
 

@@ -18,8 +18,10 @@
 //     miss_evidence, clamped to [min_evidence, max_evidence]; occupied iff evidence > 0. A crossing
 //     counts against an occupied cell only if the ray's height inside that cell comes within
 //     clear_height_tolerance of the range of heights at which the cell was hit. A table top hit at
-//     0.75 m is thus not contradicted by rays passing under it at 0.3 m or over it at 1.0 m, while a
-//     wall hit over its whole height is contradicted by any ray through the band.
+//     0.75 m is thus not contradicted by rays passing under it at 0.3 m or over it at 1.0 m, while
+//     a wall hit over its whole height is contradicted by any ray through the band. Cells within
+//     contradiction_margin of a ray's return are not contradicted by that ray (it approaches the
+//     surface it hits at grazing heights); they are still marked free if unknown or free.
 #include <algorithm>
 #include <cmath>
 
@@ -43,8 +45,10 @@ double OccupancyGrid::height_quantum() const {
 void OccupancyGrid::touch_hit(const CellIndex& c, double z) {
   const std::size_t off = offset(c);
   const double level = (z - (options_.floor_z + options_.obstacle_min_z)) / height_quantum();
-  const auto lo = static_cast<std::uint8_t>(std::clamp(std::floor(level), 0.0, double{kHeightLevels}));
-  const auto hi = static_cast<std::uint8_t>(std::clamp(std::ceil(level), 0.0, double{kHeightLevels}));
+  const auto lo =
+      static_cast<std::uint8_t>(std::clamp(std::floor(level), 0.0, double{kHeightLevels}));
+  const auto hi =
+      static_cast<std::uint8_t>(std::clamp(std::ceil(level), 0.0, double{kHeightLevels}));
   if (scan_stamp_[off] != scan_id_) {
     scan_stamp_[off] = scan_id_;
     scan_flags_[off] = kHit;
@@ -59,7 +63,7 @@ void OccupancyGrid::touch_hit(const CellIndex& c, double z) {
   hit_z_hi_[off] = std::max(hit_z_hi_[off], hi);
 }
 
-void OccupancyGrid::touch_miss(const CellIndex& c, double z_lo, double z_hi) {
+void OccupancyGrid::touch_miss(const CellIndex& c, double z_lo, double z_hi, bool may_contradict) {
   const std::size_t off = offset(c);
   if (scan_stamp_[off] != scan_id_) {
     scan_stamp_[off] = scan_id_;
@@ -69,7 +73,7 @@ void OccupancyGrid::touch_miss(const CellIndex& c, double z_lo, double z_hi) {
   std::uint8_t& flags = scan_flags_[off];
   if (flags & (kHit | kContradict)) return;
   flags |= kMiss;
-  if (cells_[off] != CellState::kOccupied) return;
+  if (!may_contradict || cells_[off] != CellState::kOccupied) return;
   const double base = options_.floor_z + options_.obstacle_min_z;
   const double tol = options_.clear_height_tolerance;
   const double hit_lo = base + hit_z_lo_[off] * height_quantum() - tol;
@@ -92,8 +96,9 @@ void OccupancyGrid::apply_scan(ScanUpdateStats& stats) {
     const CellState now = e > 0 ? CellState::kOccupied : CellState::kFree;
     if (now != old) {
       ++stats.cells_changed;
-      set_state(off, CellIndex{min_.x + static_cast<int>(off % static_cast<std::uint32_t>(w)),
-                               min_.y + static_cast<int>(off / static_cast<std::uint32_t>(w))},
+      set_state(off,
+                CellIndex{min_.x + static_cast<int>(off % static_cast<std::uint32_t>(w)),
+                          min_.y + static_cast<int>(off / static_cast<std::uint32_t>(w))},
                 now);
     }
   }
@@ -170,16 +175,32 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, const PointCloud& p
       continue;
     }
     if (t_begin > t_end) continue;
-    const CellIndex end_cell = to_index(end.xy());
+    const std::size_t end_off = offset(to_index(end.xy()));
+    // Cells the ray leaves after this parameter lie within contradiction_margin of the return.
+    // A truncated ray ends in mid-air: there is no surface to protect.
+    const double length_2d = std::sqrt((end.xy() - origin.xy()).squared_norm());
+    double t_margin = 1.0;
+    if (!truncated) {
+      t_margin = length_2d > options_.contradiction_margin
+                     ? 1.0 - options_.contradiction_margin / length_2d
+                     : 0.0;
+    }
     trace_segment(origin.xy(), end.xy(), res, [&](const CellIndex& c, double t0, double t1) {
       if (t0 > t_end) return false;  // the rest of the ray is above the band
-      if (is_hit && c == end_cell) return true;
+      const std::size_t off = offset(c);
+      if (is_hit && off == end_off) return true;
+      // Fast path: most cells near the sensor are crossed by many rays of the scan; once a cell
+      // is hit, contradicted, or marked missed while not occupied, further rays change nothing.
+      if (scan_stamp_[off] == scan_id_ &&
+          ((scan_flags_[off] & (kHit | kContradict)) || cells_[off] != CellState::kOccupied)) {
+        return true;
+      }
       const double s0 = std::max(t0, t_begin);
       const double s1 = std::min(t1, t_end);
       if (s0 > s1) return true;
       const double z0 = origin.z + s0 * dz;
       const double z1 = origin.z + s1 * dz;
-      touch_miss(c, std::min(z0, z1), std::max(z0, z1));
+      touch_miss(c, std::min(z0, z1), std::max(z0, z1), t1 <= t_margin);
       return true;
     });
   }

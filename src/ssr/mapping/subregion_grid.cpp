@@ -1,5 +1,6 @@
 #include "ssr/mapping/subregion_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ssr/core/error.hpp"

@@ -1,9 +1,28 @@
 #include "ssr/planning/builtin_policies.hpp"
 
+#include "ssr/planning/baselines/frontier.hpp"
+#include "ssr/planning/baselines/random_walk.hpp"
+#include "ssr/planning/baselines/semantic_frontier.hpp"
+#include "ssr/planning/baselines/value_map.hpp"
+#include "ssr/planning/baselines/voronoi.hpp"
+#include "ssr/planning/ssr/ssr_policy.hpp"
+
 namespace ssr::planning {
 
 std::vector<PolicyInfo> builtin_policies() {
   std::vector<PolicyInfo> out;
+  out.push_back({"frontier", "Yamauchi nearest-frontier exploration (baseline)", make_frontier_policy});
+  out.push_back({"random", "random reachable waypoints in known free space (floor baseline)", make_random_walk_policy});
+  out.push_back({"ssr", "SSR-ZSON: semantic viewpoints + sub-regions + coverage memory (the paper's planner)",
+                 ssr_planner::make_ssr_policy});
+  out.push_back({"tare", "TARE-style geometric explorer: the ssr pipeline with semantics off (baseline)",
+                 ssr_planner::make_tare_policy});
+  out.push_back({"semantic_frontier", "commonsense-guided frontiers, L3MVN/ESC-style: relevance near a frontier vs. distance (baseline)",
+                 make_semantic_frontier_policy});
+  out.push_back({"value_map", "VLFM-style value map: per-frame relevance fused with view-cone confidence; best-valued frontier (baseline)",
+                 make_value_map_policy});
+  out.push_back({"voronoi", "VoroNav-style: travel the Voronoi skeleton to nodes near unexplored space, relevance tie-break (baseline)",
+                 make_voronoi_policy});
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "ssr/reasoning/knowledge_base.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -99,7 +100,7 @@ class KnowledgeBaseLoader {
     if (!root.IsMap()) throw Error(f.name + ": expected a mapping at the top level");
     bool has_about = false;
     for (const auto& kv : root) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = scalar(f.name, kv.first, "top-level key");
       if (!kTopLevelKeys.count(key))
         fail(f.name, kv.first, "unknown key `" + key + "`" +
                                    did_you_mean(key, {kTopLevelKeys.begin(), kTopLevelKeys.end()}));
@@ -134,7 +135,7 @@ class KnowledgeBaseLoader {
       const YAML::Node& body = kv.second;
       if (!body.IsMap()) fail(l.file, body, field + ": expected a mapping with `rooms`");
       for (const auto& k : body) {
-        const std::string key = k.first.as<std::string>();
+        const std::string key = scalar(l.file, k.first, field);
         if (!kObjectKeys.count(key))
           fail(l.file, k.first, field + ": unknown key `" + key + "`" +
                                     did_you_mean(key, {kObjectKeys.begin(), kObjectKeys.end()}));
@@ -366,6 +367,49 @@ bool KnowledgeBase::is_meaningless(std::string_view label) const {
 
 bool KnowledgeBase::is_meaningless_normalized(const std::string& phrase) const {
   return meaningless_.count(phrase) > 0;
+}
+
+namespace {
+
+// Optimal string alignment distance: Levenshtein plus adjacent transpositions ("chiar" -> "chair" is 1).
+std::size_t osa_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// Typos tolerated: one edit in short words, two from this length on.
+constexpr std::size_t kMinSpellCheckLength = 4;
+constexpr std::size_t kTwoEditLength = 7;
+
+}  // namespace
+
+std::vector<std::string> KnowledgeBase::suggestions(std::string_view text, std::size_t max_results) const {
+  auto words = normalize_words(text);
+  if (words.size() > 1) words.push_back(normalize_phrase(text));  // a whole misspelt label
+  std::vector<std::pair<std::size_t, std::string>> scored;  // (distance, category)
+  const auto phrases = object_phrases();
+  for (const auto& w : words) {
+    if (w.size() < kMinSpellCheckLength) continue;
+    const std::size_t limit = w.size() >= kTwoEditLength ? 2 : 1;
+    for (const auto& p : closest_matches(w, phrases, phrases.size())) {
+      const std::size_t d = osa_distance(w, p);
+      if (d <= limit) scored.emplace_back(d, categories_[object_phrase_.at(p)].name);
+    }
+  }
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::string> out;
+  for (const auto& [d, name] : scored)
+    if (out.size() < max_results && std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  return out;
 }
 
 std::vector<std::string> KnowledgeBase::object_phrases() const {

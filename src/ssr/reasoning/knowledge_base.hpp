@@ -64,6 +64,9 @@ class KnowledgeBase {
   std::size_t max_phrase_words() const { return max_phrase_words_; }
   /// Every normalized object name (categories, synonyms, plurals), for "did you mean" suggestions.
   std::vector<std::string> object_phrases() const;
+  /// Categories whose names are closest to the words of `text` (typos, at most `max_results`),
+  /// for "did you mean" messages. Words shorter than 4 letters are not spell-checked.
+  std::vector<std::string> suggestions(std::string_view text, std::size_t max_results = 3) const;
   /// Content hash of the source files: part of every cache key, so editing the KB invalidates it.
   const std::string& version() const { return version_; }
 

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -47,7 +48,17 @@ struct Attempt {
   std::string body;
 };
 
-Attempt post_once(const LlmHttpOptions& o, const std::string& payload) {
+// libcurl honours http(s)_proxy; a local llama-server must never be reached through a proxy, so
+// loopback is appended to the user's own no_proxy list (CURLOPT_NOPROXY replaces the variable).
+std::string no_proxy_list() {
+  std::string list = "localhost,127.0.0.1,::1";
+  for (const char* name : {"no_proxy", "NO_PROXY"}) {
+    if (const char* v = std::getenv(name); v && *v) return std::string(v) + "," + list;
+  }
+  return list;
+}
+
+Attempt post_once(const LlmHttpOptions& o, const std::string& no_proxy, const std::string& payload) {
   Attempt a;
   std::unique_ptr<CURL, CurlDeleter> curl(curl_easy_init());
   if (!curl) {
@@ -66,6 +77,7 @@ Attempt post_once(const LlmHttpOptions& o, const std::string& payload) {
   curl_easy_setopt(c, CURLOPT_POSTFIELDSIZE, static_cast<long>(payload.size()));
   curl_easy_setopt(c, CURLOPT_HTTPHEADER, headers.get());
   curl_easy_setopt(c, CURLOPT_NOSIGNAL, 1L);
+  curl_easy_setopt(c, CURLOPT_NOPROXY, no_proxy.c_str());
   curl_easy_setopt(c, CURLOPT_CONNECTTIMEOUT_MS, to_ms(o.connect_timeout_s));
   curl_easy_setopt(c, CURLOPT_TIMEOUT_MS, to_ms(o.total_timeout_s));
   curl_easy_setopt(c, CURLOPT_WRITEFUNCTION, append_body);
@@ -164,7 +176,7 @@ bool LlmHttpOptions::is_valid(std::string* error) const {
   return true;
 }
 
-LlmHttpClient::LlmHttpClient(LlmHttpOptions options) : options_(std::move(options)) {
+LlmHttpClient::LlmHttpClient(LlmHttpOptions options) : options_(std::move(options)), no_proxy_(no_proxy_list()) {
   std::string why;
   if (!options_.is_valid(&why)) throw Error("openai backend: " + why);
   init_curl_once();
@@ -180,7 +192,7 @@ ChatResult LlmHttpClient::chat(const nlohmann::json& body) const {
       std::this_thread::sleep_for(std::chrono::duration<double>(backoff));
       backoff *= 2.0;
     }
-    Attempt a = post_once(options_, payload);
+    Attempt a = post_once(options_, no_proxy_, payload);
     ++r.attempts;
     r.http_status = a.status;
     r.failure = a.failure;

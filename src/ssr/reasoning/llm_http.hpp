@@ -47,6 +47,7 @@ class LlmHttpClient {
 
  private:
   LlmHttpOptions options_;
+  std::string no_proxy_;  ///< hosts never proxied: the environment's no_proxy plus loopback
 };
 
 /// "{base}/chat/completions" without doubling the slash.

@@ -14,6 +14,8 @@ namespace {
 // An answer that fails validation is asked once more (brief: "retried once"), then the fallback answers.
 constexpr int kAnswerAttempts = 2;
 constexpr std::string_view kNoCategory = "none";
+// Reasons end up in tables and caches; a chatty model's essay is cut to a short explanation.
+constexpr std::size_t kMaxReasonChars = 160;
 
 class OpenAiParser final : public InstructionParser {
  public:
@@ -134,7 +136,7 @@ class OpenAiScorer final : public RelevanceScorer {
         }
         for (const std::size_t i : pending.at(normalize_label(chunk[k]))) {
           out[i].score = scores[k]->score;
-          out[i].reason = "llm: " + scores[k]->reason;
+          out[i].reason = "llm: " + scores[k]->reason.substr(0, kMaxReasonChars);
         }
       }
       if (!missing.empty()) {
@@ -151,7 +153,7 @@ class OpenAiScorer final : public RelevanceScorer {
     for (const std::string& label : chunk) {
       for (const std::size_t i : pending.at(normalize_label(label))) {
         out[i] = fallback[i];
-        out[i].reason = "fallback: " + fallback[i].reason;
+        out[i].reason = std::string(kFallbackReasonPrefix) + fallback[i].reason;
         ++fallbacks;
       }
     }

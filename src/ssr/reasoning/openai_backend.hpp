@@ -5,10 +5,15 @@
 // (normally the `kb` backend) and counted in stats(): the episode goes on, never a crash or hang.
 #include <functional>
 #include <memory>
+#include <string_view>
 
 #include "ssr/reasoning/reasoner.hpp"
 
 namespace ssr::reasoning {
+
+/// Relevance::reason of a label the fallback answered because the LLM could not ("llm: " otherwise).
+/// Callers that persist answers can use it to avoid storing fallback answers as LLM answers.
+inline constexpr std::string_view kFallbackReasonPrefix = "fallback: ";
 
 struct OpenAiBackend {
   std::shared_ptr<InstructionParser> parser;

@@ -14,7 +14,9 @@ constexpr double kMaxFovDeg = 179.0;
 constexpr int kMaxPixelsPerSide = 8192;
 constexpr double kMaxAbsPitchDeg = 90.0;
 
-Vec3 rotate_yaw(const Vec3& v, double c, double s) { return {c * v.x - s * v.y, s * v.x + c * v.y, v.z}; }
+Vec3 rotate_yaw(const Vec3& v, double c, double s) {
+  return {c * v.x - s * v.y, s * v.x + c * v.y, v.z};
+}
 
 // Positive pitch turns the forward axis (x) towards up (z).
 Vec3 rotate_pitch(const Vec3& v, double pitch) {
@@ -30,10 +32,13 @@ bool DepthCameraOptions::is_valid(std::string* error) const {
     if (error) *error = message;
     return false;
   };
-  if (!(width >= 1 && width <= kMaxPixelsPerSide)) return bad("width: must be in [1, 8192], got " + std::to_string(width));
-  if (!(height >= 1 && height <= kMaxPixelsPerSide)) return bad("height: must be in [1, 8192], got " + std::to_string(height));
+  if (!(width >= 1 && width <= kMaxPixelsPerSide))
+    return bad("width: must be in [1, 8192], got " + std::to_string(width));
+  if (!(height >= 1 && height <= kMaxPixelsPerSide))
+    return bad("height: must be in [1, 8192], got " + std::to_string(height));
   if (!(horizontal_fov_deg > 0.0 && horizontal_fov_deg <= kMaxFovDeg)) {
-    return bad("horizontal_fov_deg: must be in (0, 179], got " + std::to_string(horizontal_fov_deg));
+    return bad("horizontal_fov_deg: must be in (0, 179], got " +
+               std::to_string(horizontal_fov_deg));
   }
   if (!(vertical_fov_deg > 0.0 && vertical_fov_deg <= kMaxFovDeg)) {
     return bad("vertical_fov_deg: must be in (0, 179], got " + std::to_string(vertical_fov_deg));
@@ -44,7 +49,8 @@ bool DepthCameraOptions::is_valid(std::string* error) const {
   }
   if (!std::isfinite(mount_height)) return bad("mount_height: must be finite");
   if (!std::isfinite(mount_forward)) return bad("mount_forward: must be finite");
-  if (!(std::abs(pitch_deg) <= kMaxAbsPitchDeg)) return bad("pitch_deg: must be in [-90, 90], got " + std::to_string(pitch_deg));
+  if (!(std::abs(pitch_deg) <= kMaxAbsPitchDeg))
+    return bad("pitch_deg: must be in [-90, 90], got " + std::to_string(pitch_deg));
   if (!(range_noise_stddev >= 0.0 && std::isfinite(range_noise_stddev))) {
     return bad("range_noise_stddev: must be >= 0, got " + std::to_string(range_noise_stddev));
   }
@@ -69,16 +75,27 @@ DepthCameraOptions read_depth_camera_options(ConfigReader reader) {
   return o;
 }
 
-DepthCamera::DepthCamera(DepthCameraOptions options, std::uint64_t seed) : options_(options), rng_(seed) {
+DepthCamera::DepthCamera(DepthCameraOptions options, std::uint64_t seed)
+    : options_(options), rng_(seed) {
   std::string error;
   if (!options_.is_valid(&error)) throw Error("depth camera options: " + error);
   fx_ = 0.5 * options_.width / std::tan(0.5 * options_.horizontal_fov_deg * kDegToRad);
   fy_ = 0.5 * options_.height / std::tan(0.5 * options_.vertical_fov_deg * kDegToRad);
+  const std::size_t n = static_cast<std::size_t>(options_.width) * options_.height;
+  pitched_dirs_.reserve(n);
+  axial_.reserve(n);
+  for (int v = 0; v < options_.height; ++v) {
+    for (int u = 0; u < options_.width; ++u) {
+      const Vec3 d = camera_direction(u + 0.5, v + 0.5);
+      pitched_dirs_.push_back(rotate_pitch(d, options_.pitch_deg * kDegToRad));
+      axial_.push_back(d.x);  // depth = range * (camera-frame x of the unit ray)
+    }
+  }
 }
 
 Vec3 DepthCamera::origin(const Pose2& pose) const {
-  return {pose.x + options_.mount_forward * std::cos(pose.yaw), pose.y + options_.mount_forward * std::sin(pose.yaw),
-          options_.mount_height};
+  return {pose.x + options_.mount_forward * std::cos(pose.yaw),
+          pose.y + options_.mount_forward * std::sin(pose.yaw), options_.mount_height};
 }
 
 Vec3 DepthCamera::camera_direction(double u, double v) const {
@@ -106,18 +123,11 @@ DepthImage DepthCamera::capture(const RayCaster& caster, const Pose2& pose) {
   image.instance.assign(n, kNoHit);
   image.points_world.assign(n, Vec3{});
 
-  // Depth = range * cos(angle to the optical axis) = range * (camera-frame x of the unit ray).
-  std::vector<double> axial(n);
+  const double c = std::cos(pose.yaw);
+  const double s = std::sin(pose.yaw);
   rays_.resize(n);
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const std::size_t i = image.index(u, v);
-      const double pu = u + 0.5;
-      const double pv = v + 0.5;
-      axial[i] = camera_direction(pu, pv).x;
-      rays_[i] = Ray{image.origin, world_direction(pose, pu, pv), options_.max_range};
-    }
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    rays_[i] = Ray{image.origin, rotate_yaw(pitched_dirs_[i], c, s), options_.max_range};
   caster.cast_batch(rays_, hits_);
   for (std::size_t i = 0; i < n; ++i) {
     if (hits_[i].instance == kNoHit) continue;
@@ -129,7 +139,7 @@ DepthImage DepthCamera::capture(const RayCaster& caster, const Pose2& pose) {
       if (range < options_.min_range || range > options_.max_range) continue;
       point = image.origin + rays_[i].unit_dir * range;
     }
-    image.depth[i] = static_cast<float>(range * axial[i]);
+    image.depth[i] = static_cast<float>(range * axial_[i]);
     image.instance[i] = hits_[i].instance;
     image.points_world[i] = point;
   }

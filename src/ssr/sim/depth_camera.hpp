@@ -16,9 +16,9 @@
 namespace ssr::sim {
 
 struct DepthCameraOptions {
-  int width = 160;                  ///< pixels
-  int height = 120;                 ///< pixels
-  double horizontal_fov_deg = 87.0; ///< D435i depth FOV
+  int width = 160;                   ///< pixels
+  int height = 120;                  ///< pixels
+  double horizontal_fov_deg = 87.0;  ///< D435i depth FOV
   double vertical_fov_deg = 58.0;
   double min_range = 0.2;           ///< range along the ray (m); closer returns are dropped
   double max_range = 10.0;          ///< range along the ray (m); farther returns are dropped
@@ -35,10 +35,10 @@ DepthCameraOptions read_depth_camera_options(ConfigReader reader);
 struct DepthImage {
   int width = 0;
   int height = 0;
-  std::vector<float> depth;       ///< metres along the optical axis, 0 = no return
-  std::vector<int> instance;      ///< kNoHit where depth == 0
-  std::vector<Vec3> points_world; ///< (0,0,0) where depth == 0
-  Vec3 origin;                    ///< optical centre, world frame
+  std::vector<float> depth;        ///< metres along the optical axis, 0 = no return
+  std::vector<int> instance;       ///< kNoHit where depth == 0
+  std::vector<Vec3> points_world;  ///< (0,0,0) where depth == 0
+  Vec3 origin;                     ///< optical centre, world frame
   std::size_t index(int u, int v) const { return static_cast<std::size_t>(v) * width + u; }
   bool valid(int u, int v) const { return depth[index(u, v)] > 0.0f; }
 };
@@ -66,6 +66,8 @@ class DepthCamera {
   Rng rng_;
   double fx_ = 0.0;
   double fy_ = 0.0;
+  std::vector<Vec3> pitched_dirs_;  ///< per pixel centre, robot frame before yaw
+  std::vector<double> axial_;       ///< per pixel: cosine of the angle to the optical axis
   std::vector<Ray> rays_;
   std::vector<RayHit> hits_;
 };

@@ -15,16 +15,19 @@
 namespace ssr::sim {
 
 struct LidarOptions {
-  double vertical_min_deg = -7.0;         ///< lowest row elevation (Mid-360: -7)
-  double vertical_max_deg = 52.0;         ///< highest row elevation (Mid-360: 52)
-  int channels = 32;                      ///< rows, evenly spaced from min to max inclusive
-  double horizontal_resolution_deg = 1.0; ///< column spacing over the full 360 deg
-  double min_range = 0.1;                 ///< returns closer than this are dropped (m)
-  double max_range = 40.0;                ///< returns farther than this are dropped (m)
-  double mount_height = 0.5;              ///< sensor height above the floor (m)
-  double mount_forward = 0.0;             ///< sensor offset along the robot heading (m)
-  double range_noise_stddev = 0.0;        ///< Gaussian noise on each range (m), 0 = exact
-  double dropout_probability = 0.0;       ///< chance that a valid return is lost, in [0, 1)
+  double vertical_min_deg = -7.0;          ///< lowest row elevation (Mid-360: -7)
+  double vertical_max_deg = 52.0;          ///< highest row elevation (Mid-360: 52)
+  int channels = 32;                       ///< rows, evenly spaced from min to max inclusive
+  double horizontal_resolution_deg = 1.0;  ///< column spacing over the full 360 deg
+  double min_range = 0.1;                  ///< returns closer than this are dropped (m)
+  double max_range = 40.0;                 ///< returns farther than this are dropped (m)
+  double mount_height = 0.5;               ///< sensor height above the floor (m)
+  double mount_forward = 0.0;              ///< sensor offset along the robot heading (m)
+  double range_noise_stddev = 0.0;         ///< Gaussian noise on each range (m), 0 = exact
+  double dropout_probability = 0.0;        ///< chance that a valid return is lost, in [0, 1)
+  /// Rotate the columns by a golden-ratio fraction of a column per scan, so that successive
+  /// scans fill the gaps between columns (a stand-in for the Mid-360's non-repetitive pattern).
+  bool rotate_pattern = false;
   bool is_valid(std::string* error) const;
 };
 
@@ -45,14 +48,19 @@ class Lidar {
   /// Ray directions in the sensor frame (x forward, z up), row-major by channel.
   const std::vector<Vec3>& sensor_directions() const { return sensor_dirs_; }
 
-  /// World-frame points of all returns within [min_range, max_range]. Advances the noise stream.
+  /// World-frame points of all returns within [min_range, max_range]. Advances the noise stream
+  /// and the pattern rotation.
   PointCloud scan(const RayCaster& caster, const Pose2& pose);
+  /// Azimuth offset (radians) the next scan's columns get from the pattern rotation.
+  double next_pattern_offset() const;
 
  private:
   LidarOptions options_;
   Rng rng_;
+  std::uint64_t scans_ = 0;
+  double column_spacing_ = 0.0;  ///< radians
   std::vector<Vec3> sensor_dirs_;
-  std::vector<Ray> rays_;      // reused buffers
+  std::vector<Ray> rays_;  // reused buffers
   std::vector<RayHit> hits_;
 };
 

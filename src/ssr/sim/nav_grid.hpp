@@ -19,10 +19,10 @@
 namespace ssr::sim {
 
 struct NavGridOptions {
-  double resolution = 0.05;   ///< metres per cell
-  double robot_radius = 0.18; ///< disc radius (m)
-  double robot_height = 0.6;  ///< objects whose bottom is below this block the robot (m)
-  double floor_margin = 0.1;  ///< room polygons are dilated by this to join at doorways (m)
+  double resolution = 0.05;    ///< metres per cell
+  double robot_radius = 0.18;  ///< disc radius (m)
+  double robot_height = 0.6;   ///< objects whose bottom is below this block the robot (m)
+  double floor_margin = 0.1;   ///< room polygons are dilated by this to join at doorways (m)
   bool is_valid(std::string* error) const;
 };
 
@@ -47,10 +47,12 @@ class NavGrid {
   Vec2 origin() const { return origin_; }  ///< world position of the corner of cell (0, 0)
   std::size_t cell_count() const { return navigable_.size(); }
 
-  CellIndex to_index(const Vec2& p) const;      ///< cell containing p (may be outside the grid)
-  Vec2 to_world(const CellIndex& c) const;      ///< cell centre
+  CellIndex to_index(const Vec2& p) const;  ///< cell containing p (may be outside the grid)
+  Vec2 to_world(const CellIndex& c) const;  ///< cell centre
   bool contains(const CellIndex& c) const;
-  std::size_t offset(const CellIndex& c) const { return static_cast<std::size_t>(c.y) * width_ + c.x; }
+  std::size_t offset(const CellIndex& c) const {
+    return static_cast<std::size_t>(c.y) * width_ + c.x;
+  }
   CellIndex cell_at(std::size_t offset) const {
     return {static_cast<int>(offset % width_), static_cast<int>(offset / width_)};
   }
@@ -103,10 +105,14 @@ void NavGrid::for_each_step(const CellIndex& c, F&& f) const {
   if (left) f(CellIndex{c.x - 1, c.y}, straight);
   if (up) f(CellIndex{c.x, c.y + 1}, straight);
   if (down) f(CellIndex{c.x, c.y - 1}, straight);
-  if (right && up && navigable(CellIndex{c.x + 1, c.y + 1})) f(CellIndex{c.x + 1, c.y + 1}, diagonal);
-  if (left && up && navigable(CellIndex{c.x - 1, c.y + 1})) f(CellIndex{c.x - 1, c.y + 1}, diagonal);
-  if (right && down && navigable(CellIndex{c.x + 1, c.y - 1})) f(CellIndex{c.x + 1, c.y - 1}, diagonal);
-  if (left && down && navigable(CellIndex{c.x - 1, c.y - 1})) f(CellIndex{c.x - 1, c.y - 1}, diagonal);
+  if (right && up && navigable(CellIndex{c.x + 1, c.y + 1}))
+    f(CellIndex{c.x + 1, c.y + 1}, diagonal);
+  if (left && up && navigable(CellIndex{c.x - 1, c.y + 1}))
+    f(CellIndex{c.x - 1, c.y + 1}, diagonal);
+  if (right && down && navigable(CellIndex{c.x + 1, c.y - 1}))
+    f(CellIndex{c.x + 1, c.y - 1}, diagonal);
+  if (left && down && navigable(CellIndex{c.x - 1, c.y - 1}))
+    f(CellIndex{c.x - 1, c.y - 1}, diagonal);
 }
 
 }  // namespace ssr::sim

@@ -23,9 +23,9 @@ constexpr std::size_t kStreamSize = 256;
 constexpr double kUnitTolerance = 1e-6;
 
 struct MeshBuilder {
-  std::vector<float> vertices;          // xyz
-  std::vector<unsigned> indices;        // three per triangle
-  std::vector<int> triangle_instance;   // one per triangle
+  std::vector<float> vertices;         // xyz
+  std::vector<unsigned> indices;       // three per triangle
+  std::vector<int> triangle_instance;  // one per triangle
 
   unsigned add_vertex(const Vec2& p, double z) {
     const auto id = static_cast<unsigned>(vertices.size() / 3);
@@ -61,19 +61,27 @@ struct MeshBuilder {
 
 std::string embree_error_text(RTCError code) {
   switch (code) {
-    case RTC_ERROR_NONE: return "no error";
-    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
-    case RTC_ERROR_CANCELLED: return "cancelled";
-    default: return "unknown error";
+    case RTC_ERROR_NONE:
+      return "no error";
+    case RTC_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION:
+      return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU:
+      return "unsupported CPU";
+    case RTC_ERROR_CANCELLED:
+      return "cancelled";
+    default:
+      return "unknown error";
   }
 }
 
 void check_device(RTCDevice device, const char* what) {
   const RTCError code = rtcGetDeviceError(device);
-  if (code != RTC_ERROR_NONE) throw Error(std::string("Embree: ") + what + ": " + embree_error_text(code));
+  if (code != RTC_ERROR_NONE)
+    throw Error(std::string("Embree: ") + what + ": " + embree_error_text(code));
 }
 
 void fill_ray(RTCRayHit& rh, const Vec3& origin, const Vec3& dir, double max_range) {
@@ -131,9 +139,11 @@ RayCaster::RayCaster(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   }
   const Box2 extent = scene_bounds(scene);
   if (!(scene.wall_height > 0.0) || !std::isfinite(scene.wall_height)) {
-    throw Error("scene '" + scene.name + "': wall_height must be > 0, got " + std::to_string(scene.wall_height));
+    throw Error("scene '" + scene.name + "': wall_height must be > 0, got " +
+                std::to_string(scene.wall_height));
   }
-  impl_->bounds = {extent.min - Vec2{kFloorMargin, kFloorMargin}, extent.max + Vec2{kFloorMargin, kFloorMargin}};
+  impl_->bounds = {extent.min - Vec2{kFloorMargin, kFloorMargin},
+                   extent.max + Vec2{kFloorMargin, kFloorMargin}};
   impl_->ceiling_z = scene.wall_height;
 
   MeshBuilder mesh;
@@ -159,17 +169,18 @@ RayCaster::RayCaster(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   }
 
   impl_->device = rtcNewDevice(nullptr);
-  if (!impl_->device) throw Error("Embree: cannot create device: " + embree_error_text(rtcGetDeviceError(nullptr)));
+  if (!impl_->device)
+    throw Error("Embree: cannot create device: " + embree_error_text(rtcGetDeviceError(nullptr)));
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
   const std::size_t vertex_count = mesh.vertices.size() / 3;
   const std::size_t triangle_count = mesh.triangle_instance.size();
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                         3 * sizeof(float), vertex_count));
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                            3 * sizeof(unsigned), triangle_count));
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertex_count));
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangle_count));
   if (!vb || !ib) {
     rtcReleaseGeometry(geom);
     check_device(impl_->device, "allocating mesh buffers");
@@ -189,8 +200,10 @@ RayCaster::~RayCaster() = default;
 RayCaster::RayCaster(RayCaster&&) noexcept = default;
 RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 
-std::optional<RayHit> RayCaster::cast(const Vec3& origin, const Vec3& unit_dir, double max_range) const {
-  if (!is_finite(origin) || !is_unit(unit_dir)) throw Error("RayCaster::cast: origin must be finite and direction a unit vector");
+std::optional<RayHit> RayCaster::cast(const Vec3& origin, const Vec3& unit_dir,
+                                      double max_range) const {
+  if (!is_finite(origin) || !is_unit(unit_dir))
+    throw Error("RayCaster::cast: origin must be finite and direction a unit vector");
   if (!(max_range > 0.0)) return std::nullopt;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -217,7 +230,8 @@ void RayCaster::cast_batch(std::span<const Ray> rays, std::vector<RayHit>& hits)
       }
       fill_ray(stream[i], r.origin, r.unit_dir, std::max(r.max_range, 0.0));
     }
-    rtcIntersect1M(impl_->scene, &context, stream.data(), static_cast<unsigned>(n), sizeof(RTCRayHit));
+    rtcIntersect1M(impl_->scene, &context, stream.data(), static_cast<unsigned>(n),
+                   sizeof(RTCRayHit));
     for (std::size_t i = 0; i < n; ++i) {
       const Ray& r = rays[start + i];
       if (r.max_range > 0.0) hits[start + i] = impl_->to_hit(stream[i], r.origin, r.unit_dir);

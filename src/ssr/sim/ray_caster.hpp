@@ -25,7 +25,8 @@ inline constexpr int kCeilingInstance = -4;
 struct RayHit {
   double distance = 0.0;  ///< along the unit direction, metres
   Vec3 point;             ///< world frame
-  int instance = kNoHit;  ///< object index (>= 0) or kWallInstance / kFloorInstance / kCeilingInstance
+  int instance =
+      kNoHit;  ///< object index (>= 0) or kWallInstance / kFloorInstance / kCeilingInstance
 };
 
 /// One ray of a batch.
@@ -42,7 +43,7 @@ std::array<Vec2, 4> wall_footprint(const Wall& wall);
 class RayCaster {
  public:
   /// Builds the mesh and the BVH (one Embree device per caster). Throws ssr::Error on an empty
-  /// scene or if Embree fails.
+  /// scene or if Embree fails. A moved-from caster may only be destroyed or assigned to.
   explicit RayCaster(const Scene& scene);
   ~RayCaster();
   RayCaster(RayCaster&&) noexcept;

@@ -26,8 +26,9 @@ class JsonReader {
   }
 
   static std::string quote(const json& value) {
-    std::string text = value.is_number() ? number_text(value.get<double>())
-                                         : value.dump(-1, ' ', false, json::error_handler_t::replace);
+    std::string text = value.is_number()
+                           ? number_text(value.get<double>())
+                           : value.dump(-1, ' ', false, json::error_handler_t::replace);
     if (text.size() > kMaxQuotedValue) text = text.substr(0, kMaxQuotedValue) + "...";
     return text;
   }
@@ -60,13 +61,15 @@ class JsonReader {
   }
   std::vector<double> numbers(const json& value, const std::string& path, std::size_t count,
                               const char* shape) const {
-    if (!value.is_array()) fail(path, std::string("must be an array ") + shape + ", got " + quote(value));
+    if (!value.is_array())
+      fail(path, std::string("must be an array ") + shape + ", got " + quote(value));
     if (value.size() != count) {
-      fail(path, std::string("must have ") + std::to_string(count) + " numbers " + shape + ", got " +
-                     std::to_string(value.size()));
+      fail(path, std::string("must have ") + std::to_string(count) + " numbers " + shape +
+                     ", got " + std::to_string(value.size()));
     }
     std::vector<double> out;
-    for (std::size_t i = 0; i < count; ++i) out.push_back(number(value[i], path + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < count; ++i)
+      out.push_back(number(value[i], path + "[" + std::to_string(i) + "]"));
     return out;
   }
   Vec2 vec2(const json& value, const std::string& path) const {
@@ -99,7 +102,9 @@ class JsonReader {
   const std::string& source_;
 };
 
-std::string indexed(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
+std::string indexed(const char* list, std::size_t i) {
+  return std::string(list) + "[" + std::to_string(i) + "]";
+}
 
 Room read_room(const JsonReader& r, const json& value, const std::string& path) {
   r.object(value, path);
@@ -155,7 +160,8 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   } catch (const json::exception& e) {
     // Drop nlohmann's "[json.exception.parse_error.101] " prefix; keep line/column and reason.
     std::string reason = e.what();
-    if (const auto close = reason.find("] "); reason.rfind("[json.exception", 0) == 0 && close != std::string::npos) {
+    if (const auto close = reason.find("] ");
+        reason.rfind("[json.exception", 0) == 0 && close != std::string::npos) {
       reason = reason.substr(close + 2);
     }
     throw Error(source + ": not valid JSON: " + reason);
@@ -166,18 +172,22 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   }
   const json& format = r.field(document, "", "format");
   if (!format.is_string() || format.get<std::string>() != kFormatTag) {
-    r.fail("format", std::string("must be \"") + kFormatTag + "\", got " + JsonReader::quote(format));
+    r.fail("format",
+           std::string("must be \"") + kFormatTag + "\", got " + JsonReader::quote(format));
   }
 
   Scene scene;
   scene.name = r.string_field(document, "", "name");
   scene.wall_height = r.number_field(document, "", "wall_height");
   const json& rooms = r.array_field(document, "", "rooms");
-  for (std::size_t i = 0; i < rooms.size(); ++i) scene.rooms.push_back(read_room(r, rooms[i], indexed("rooms", i)));
+  for (std::size_t i = 0; i < rooms.size(); ++i)
+    scene.rooms.push_back(read_room(r, rooms[i], indexed("rooms", i)));
   const json& walls = r.array_field(document, "", "walls");
-  for (std::size_t i = 0; i < walls.size(); ++i) scene.walls.push_back(read_wall(r, walls[i], indexed("walls", i)));
+  for (std::size_t i = 0; i < walls.size(); ++i)
+    scene.walls.push_back(read_wall(r, walls[i], indexed("walls", i)));
   const json& doors = r.array_field(document, "", "doors");
-  for (std::size_t i = 0; i < doors.size(); ++i) scene.doors.push_back(read_door(r, doors[i], indexed("doors", i)));
+  for (std::size_t i = 0; i < doors.size(); ++i)
+    scene.doors.push_back(read_door(r, doors[i], indexed("doors", i)));
   const json& objects = r.array_field(document, "", "objects");
   for (std::size_t i = 0; i < objects.size(); ++i) {
     scene.objects.push_back(read_object(r, objects[i], indexed("objects", i)));
@@ -186,6 +196,8 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   return scene;
 }
 
-Scene load_scene(const std::filesystem::path& path) { return parse_scene(read_file(path), path.string()); }
+Scene load_scene(const std::filesystem::path& path) {
+  return parse_scene(read_file(path), path.string());
+}
 
 }  // namespace ssr::sim

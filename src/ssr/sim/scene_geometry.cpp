@@ -17,8 +17,10 @@ int orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 // For c collinear with ab: is c within the bounding box of ab?
 bool on_segment_collinear(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return c.x >= std::min(a.x, b.x) - kGeometryEpsilon && c.x <= std::max(a.x, b.x) + kGeometryEpsilon &&
-         c.y >= std::min(a.y, b.y) - kGeometryEpsilon && c.y <= std::max(a.y, b.y) + kGeometryEpsilon;
+  return c.x >= std::min(a.x, b.x) - kGeometryEpsilon &&
+         c.x <= std::max(a.x, b.x) + kGeometryEpsilon &&
+         c.y >= std::min(a.y, b.y) - kGeometryEpsilon &&
+         c.y <= std::max(a.y, b.y) + kGeometryEpsilon;
 }
 
 double distance_to_boundary(const Vec2& p, const std::vector<Vec2>& polygon) {
@@ -39,7 +41,9 @@ double polygon_signed_area(const std::vector<Vec2>& polygon) {
   return 0.5 * twice;
 }
 
-double polygon_area(const std::vector<Vec2>& polygon) { return std::abs(polygon_signed_area(polygon)); }
+double polygon_area(const std::vector<Vec2>& polygon) {
+  return std::abs(polygon_signed_area(polygon));
+}
 
 Vec2 polygon_centroid(const std::vector<Vec2>& polygon) {
   if (polygon.empty()) return {};
@@ -150,7 +154,8 @@ bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
   return false;
 }
 
-std::optional<Vec2> segment_intersection(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+std::optional<Vec2> segment_intersection(const Vec2& a, const Vec2& b, const Vec2& c,
+                                         const Vec2& d) {
   if (!segments_intersect(a, b, c, d)) return std::nullopt;
   const Vec2 r = b - a;
   const Vec2 s = d - c;
@@ -221,8 +226,10 @@ bool footprints_overlap(const Object& a, const Object& b) {
       const Vec2 axis{-edge.y, edge.x};
       double min_a = std::numeric_limits<double>::infinity(), max_a = -min_a;
       double min_b = min_a, max_b = -min_a;
-      for (const auto& p : pa) min_a = std::min(min_a, axis.dot(p)), max_a = std::max(max_a, axis.dot(p));
-      for (const auto& p : pb) min_b = std::min(min_b, axis.dot(p)), max_b = std::max(max_b, axis.dot(p));
+      for (const auto& p : pa)
+        min_a = std::min(min_a, axis.dot(p)), max_a = std::max(max_a, axis.dot(p));
+      for (const auto& p : pb)
+        min_b = std::min(min_b, axis.dot(p)), max_b = std::max(max_b, axis.dot(p));
       const double tol = kGeometryEpsilon * std::max(1.0, axis.norm());
       if (max_a < min_b - tol || max_b < min_a - tol) return false;
     }
@@ -245,13 +252,13 @@ double floor_area(const Scene& scene) {
 
 Box2 scene_bounds(const Scene& scene) {
   std::vector<Vec2> points;
-  for (const auto& room : scene.rooms) points.insert(points.end(), room.polygon.begin(), room.polygon.end());
+  for (const auto& room : scene.rooms)
+    points.insert(points.end(), room.polygon.begin(), room.polygon.end());
   for (const auto& wall : scene.walls) {
-    const double h = 0.5 * wall.thickness;
-    for (const Vec2& p : {wall.a, wall.b}) {
-      points.push_back(p - Vec2{h, h});
-      points.push_back(p + Vec2{h, h});
-    }
+    const Vec2 d = wall.b - wall.a;
+    const double length = d.norm();
+    const Vec2 n = length > 0 ? Vec2{-d.y, d.x} * (0.5 * wall.thickness / length) : Vec2{};
+    for (const Vec2& p : {wall.a - n, wall.a + n, wall.b - n, wall.b + n}) points.push_back(p);
   }
   for (const auto& object : scene.objects) {
     const auto corners = object_footprint(object);

@@ -35,7 +35,8 @@ double distance_point_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 /// The intersection point of ab and cd if they cross or touch at a single point; for collinear
 /// overlapping segments, the overlap endpoint closest to a. nullopt if they do not meet.
-std::optional<Vec2> segment_intersection(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+std::optional<Vec2> segment_intersection(const Vec2& a, const Vec2& b, const Vec2& c,
+                                         const Vec2& d);
 /// Smallest distance between two segments (0 if they intersect).
 double distance_segment_segment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
@@ -52,8 +53,8 @@ bool footprints_overlap(const Object& a, const Object& b);
 std::optional<std::size_t> room_containing(const Scene& scene, const Vec2& p);
 /// Sum of the room polygon areas, m^2.
 double floor_area(const Scene& scene);
-/// Bounds of everything on the floor plan: room polygons, walls (with half thickness) and
-/// object footprints.
+/// Bounds of everything on the floor plan: room polygons, wall rectangles (a-b widened by the
+/// thickness, no end caps) and object footprints.
 Box2 scene_bounds(const Scene& scene);
 
 }  // namespace ssr::sim

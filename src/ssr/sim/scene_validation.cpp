@@ -30,7 +30,15 @@ std::string number_text(double value) {
   return std::string(buffer, result.ptr);
 }
 
-std::string point_text(const Vec2& p) { return "[" + number_text(p.x) + ", " + number_text(p.y) + "]"; }
+std::string point_text(const Vec2& p) {
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string chains.
+  std::string text = "[";
+  text += number_text(p.x);
+  text += ", ";
+  text += number_text(p.y);
+  text += "]";
+  return text;
+}
 
 std::string polygon_problem(const std::vector<Vec2>& polygon, const std::string& path) {
   const std::size_t n = polygon.size();
@@ -42,10 +50,12 @@ std::string polygon_problem(const std::vector<Vec2>& polygon, const std::string&
     }
   }
   if (distance(polygon[n - 1], polygon[0]) < kMinSegmentLength) {
-    return vertex(n - 1) + ": repeats the first vertex (polygons close implicitly; do not repeat it)";
+    return vertex(n - 1) +
+           ": repeats the first vertex (polygons close implicitly; do not repeat it)";
   }
   const auto edge = [&](std::size_t i) {
-    return "edge " + std::to_string(i) + " " + point_text(polygon[i]) + "-" + point_text(polygon[(i + 1) % n]);
+    return "edge " + std::to_string(i) + " " + point_text(polygon[i]) + "-" +
+           point_text(polygon[(i + 1) % n]);
   };
   // Non-adjacent edges must not meet at all.
   for (std::size_t i = 0; i < n; ++i) {
@@ -65,7 +75,8 @@ std::string polygon_problem(const std::vector<Vec2>& polygon, const std::string&
     const Vec2& next = polygon[(i + 1) % n];
     const Vec2 d1 = v - prev;
     const Vec2 d2 = next - v;
-    const bool collinear = std::abs(d1.cross(d2)) <= kGeometryEpsilon * std::max(1.0, d1.norm() * d2.norm());
+    const bool collinear =
+        std::abs(d1.cross(d2)) <= kGeometryEpsilon * std::max(1.0, d1.norm() * d2.norm());
     if (collinear && d1.dot(d2) < 0) {
       return path + ": self-intersecting: the edges at " + vertex(i) + " fold back over each other";
     }
@@ -89,7 +100,8 @@ class Validator {
   void finite(double v, const std::string& path) const {
     if (!std::isfinite(v)) fail(path, "must be a finite number, got " + number_text(v));
     if (std::abs(v) > kMaxSceneCoordinate) {
-      fail(path, "must be within +-" + number_text(kMaxSceneCoordinate) + ", got " + number_text(v));
+      fail(path, "must be within +-" + format_scene_number(kMaxSceneCoordinate) + ", got " +
+                     number_text(v));
     }
   }
   void positive(double v, const std::string& path) const {
@@ -105,7 +117,8 @@ class Validator {
   }
   void snake(const std::string& value, const std::string& path, const char* example) const {
     if (!is_lower_snake_case(value)) {
-      fail(path, std::string("must be lower_snake_case (e.g. \"") + example + "\"), got \"" + value + "\"");
+      fail(path, std::string("must be lower_snake_case (e.g. \"") + example + "\"), got \"" +
+                     value + "\"");
     }
   }
   void segment(const Vec2& a, const Vec2& b, const std::string& path, const char* what) const {
@@ -120,7 +133,9 @@ class Validator {
   const std::string& source_;
 };
 
-std::string indexed(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
+std::string indexed(const char* list, std::size_t i) {
+  return std::string(list) + "[" + std::to_string(i) + "]";
+}
 
 }  // namespace
 
@@ -137,11 +152,15 @@ void validate_scene(const Scene& scene, const std::string& source) {
     const std::string path = indexed("rooms", i);
     v.id(room.id, path + ".id");
     if (const auto [it, fresh] = room_index.emplace(room.id, i); !fresh) {
-      v.fail(path + ".id", "duplicate id \"" + room.id + "\" (also " + indexed("rooms", it->second) + ")");
+      v.fail(path + ".id",
+             "duplicate id \"" + room.id + "\" (also " + indexed("rooms", it->second) + ")");
     }
     v.snake(room.type, path + ".type", "living_room");
-    for (std::size_t k = 0; k < room.polygon.size(); ++k) v.point(room.polygon[k], path + ".polygon" + "[" + std::to_string(k) + "]");
-    if (const std::string problem = polygon_problem(room.polygon, path + ".polygon"); !problem.empty()) v.fail(problem);
+    for (std::size_t k = 0; k < room.polygon.size(); ++k)
+      v.point(room.polygon[k], path + ".polygon" + "[" + std::to_string(k) + "]");
+    if (const std::string problem = polygon_problem(room.polygon, path + ".polygon");
+        !problem.empty())
+      v.fail(problem);
   }
 
   for (std::size_t i = 0; i < scene.walls.size(); ++i) {
@@ -149,7 +168,8 @@ void validate_scene(const Scene& scene, const std::string& source) {
     const std::string path = indexed("walls", i);
     v.segment(wall.a, wall.b, path, "wall");
     v.finite(wall.thickness, path + ".thickness");
-    if (wall.thickness < 0) v.fail(path + ".thickness", "must be >= 0, got " + number_text(wall.thickness));
+    if (wall.thickness < 0)
+      v.fail(path + ".thickness", "must be >= 0, got " + number_text(wall.thickness));
   }
 
   const auto known_room = [&](const std::string& id, const std::string& path) {
@@ -164,7 +184,8 @@ void validate_scene(const Scene& scene, const std::string& source) {
       const std::string room_path = path + ".rooms[" + std::to_string(k) + "]";
       known_room(door.rooms[k], room_path);
       for (std::size_t j = 0; j < k; ++j) {
-        if (door.rooms[j] == door.rooms[k]) v.fail(room_path, "room \"" + door.rooms[k] + "\" listed twice");
+        if (door.rooms[j] == door.rooms[k])
+          v.fail(room_path, "room \"" + door.rooms[k] + "\" listed twice");
       }
     }
   }
@@ -175,7 +196,8 @@ void validate_scene(const Scene& scene, const std::string& source) {
     const std::string path = indexed("objects", i);
     v.id(object.id, path + ".id");
     if (const auto [it, fresh] = object_index.emplace(object.id, i); !fresh) {
-      v.fail(path + ".id", "duplicate id \"" + object.id + "\" (also " + indexed("objects", it->second) + ")");
+      v.fail(path + ".id",
+             "duplicate id \"" + object.id + "\" (also " + indexed("objects", it->second) + ")");
     }
     v.snake(object.category, path + ".category", "tv_monitor");
     v.finite(object.center.x, path + ".center[0]");
@@ -187,7 +209,8 @@ void validate_scene(const Scene& scene, const std::string& source) {
     v.finite(object.yaw, path + ".yaw");
     const double bottom = object.center.z - 0.5 * object.size.z;
     if (bottom < -kFloorTolerance) {
-      v.fail(path + ".center[2]", "box bottom (center z - size z / 2) is below the floor: " + number_text(bottom));
+      v.fail(path + ".center[2]",
+             "box bottom (center z - size z / 2) is below the floor: " + number_text(bottom));
     }
     known_room(object.room, path + ".room");
   }

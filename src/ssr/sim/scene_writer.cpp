@@ -23,14 +23,28 @@ std::string quoted(const std::string& text) {
   return nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-std::string point(const Vec2& p) { return "[" + format_scene_number(p.x) + ", " + format_scene_number(p.y) + "]"; }
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string chains.
+std::string point(const Vec2& p) {
+  std::string text = "[";
+  text += format_scene_number(p.x);
+  text += ", ";
+  text += format_scene_number(p.y);
+  text += "]";
+  return text;
+}
 
 std::string point(const Vec3& p) {
-  return "[" + format_scene_number(p.x) + ", " + format_scene_number(p.y) + ", " + format_scene_number(p.z) + "]";
+  std::string text = point(Vec2{p.x, p.y});
+  text.pop_back();
+  text += ", ";
+  text += format_scene_number(p.z);
+  text += "]";
+  return text;
 }
 
 template <typename T, typename F>
-void write_list(std::string& out, const char* key, const std::vector<T>& items, F&& item_text, bool last) {
+void write_list(std::string& out, const char* key, const std::vector<T>& items, F&& item_text,
+                bool last) {
   out += "  \"";
   out += key;
   out += "\": [";
@@ -73,25 +87,40 @@ std::string scene_to_json(const Scene& scene) {
   out += "  \"format\": \"ssr-scene/1\",\n";
   out += "  \"name\": " + quoted(scene.name) + ",\n";
   out += "  \"wall_height\": " + format_scene_number(scene.wall_height) + ",\n";
-  write_list(out, "rooms", scene.rooms, [](const Room& room) {
-    std::string polygon;
-    for (const auto& v : room.polygon) polygon += (polygon.empty() ? "" : ", ") + point(v);
-    return "{\"id\": " + quoted(room.id) + ", \"type\": " + quoted(room.type) + ", \"polygon\": [" + polygon + "]}";
-  }, false);
-  write_list(out, "walls", scene.walls, [](const Wall& wall) {
-    return "{\"a\": " + point(wall.a) + ", \"b\": " + point(wall.b) +
-           ", \"thickness\": " + format_scene_number(wall.thickness) + "}";
-  }, false);
-  write_list(out, "doors", scene.doors, [](const Door& door) {
-    std::string rooms;
-    for (const auto& id : door.rooms) rooms += (rooms.empty() ? "" : ", ") + quoted(id);
-    return "{\"a\": " + point(door.a) + ", \"b\": " + point(door.b) + ", \"rooms\": [" + rooms + "]}";
-  }, false);
-  write_list(out, "objects", scene.objects, [](const Object& object) {
-    return "{\"id\": " + quoted(object.id) + ", \"category\": " + quoted(object.category) +
-           ", \"center\": " + point(object.center) + ", \"size\": " + point(object.size) +
-           ", \"yaw\": " + format_scene_number(object.yaw) + ", \"room\": " + quoted(object.room) + "}";
-  }, true);
+  write_list(
+      out, "rooms", scene.rooms,
+      [](const Room& room) {
+        std::string polygon;
+        for (const auto& v : room.polygon) polygon += (polygon.empty() ? "" : ", ") + point(v);
+        return "{\"id\": " + quoted(room.id) + ", \"type\": " + quoted(room.type) +
+               ", \"polygon\": [" + polygon + "]}";
+      },
+      false);
+  write_list(
+      out, "walls", scene.walls,
+      [](const Wall& wall) {
+        return "{\"a\": " + point(wall.a) + ", \"b\": " + point(wall.b) +
+               ", \"thickness\": " + format_scene_number(wall.thickness) + "}";
+      },
+      false);
+  write_list(
+      out, "doors", scene.doors,
+      [](const Door& door) {
+        std::string rooms;
+        for (const auto& id : door.rooms) rooms += (rooms.empty() ? "" : ", ") + quoted(id);
+        return "{\"a\": " + point(door.a) + ", \"b\": " + point(door.b) + ", \"rooms\": [" + rooms +
+               "]}";
+      },
+      false);
+  write_list(
+      out, "objects", scene.objects,
+      [](const Object& object) {
+        return "{\"id\": " + quoted(object.id) + ", \"category\": " + quoted(object.category) +
+               ", \"center\": " + point(object.center) + ", \"size\": " + point(object.size) +
+               ", \"yaw\": " + format_scene_number(object.yaw) +
+               ", \"room\": " + quoted(object.room) + "}";
+      },
+      true);
   out += "}\n";
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include "ssr/core/config.hpp"
 #include "ssr/core/error.hpp"
+#include "ssr/mapping/occupancy_options.hpp"
 
 namespace ssr::planning::ssr_planner {
 namespace {
@@ -53,7 +54,9 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.positive("sensor_range", sensor_range);
   c.at_least("coverage_rays", coverage_rays, 4);
   c.non_negative("unknown_depth", unknown_depth);
+  c.at_least("min_coverage_cells", min_coverage_cells, 1);
   c.positive("semantic_radius", semantic_radius);
+  c.in_range("effective_relevance", effective_relevance, 0.0, 1.0);
   c.positive("semantic_saturation", semantic_saturation);
   c.non_negative("screening_threshold", screening_threshold);
   c.non_negative("min_marginal_score", min_marginal_score);
@@ -62,16 +65,18 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.at_least("tsp_max_iterations", tsp_max_iterations, 0);
   c.positive("waypoint_spacing", waypoint_spacing);
   c.positive("viewpoint_reached", viewpoint_reached);
+  c.positive("waypoint_reached", waypoint_reached);
+  c.positive("global_max_distance", global_max_distance);
+  c.at_least("stuck_cycles", stuck_cycles, 2);
   c.positive("subregion_size", subregion_size);
   c.positive("r_xy", r_xy);
   c.in_range("phase_one_threshold", phase_one_threshold, 0.0, 1.0);
   c.non_negative("activation_threshold", activation_threshold);
+  c.non_negative("region_semantic_weight", region_semantic_weight);
   c.non_negative("region_switch_margin", region_switch_margin);
   c.at_least("global_samples_per_region", global_samples_per_region, 0);
   c.at_least("global_regions_per_cycle", global_regions_per_cycle, 0);
-  c.positive("semantic_alpha", semantic_alpha);
-  c.in_range("min_relevance", min_relevance, 0.0, 1.0);
-  if (c.ok && min_relevance <= 0.0) c.fail("min_relevance (I_target) must be > 0 (the paper: never zero), got 0");
+  c.in_range("semantic_alpha", semantic_alpha, 0.0, 1.0);
   c.at_least("coverage_cells", coverage_cells, 1);
   if (c.ok && coverage_cells > 64) c.fail("coverage_cells must be <= 64, got " + std::to_string(coverage_cells));
   c.positive("fov_radius", fov_radius);
@@ -83,10 +88,17 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.positive("confirm_cluster_radius", confirm_cluster_radius);
   c.positive("approach_distance", approach_distance);
   c.positive("stop_distance", stop_distance);
+  c.at_least("approach_give_up_cycles", approach_give_up_cycles, 1);
   if (c.ok) {
     std::string occupancy_error;
     if (!occupancy.is_valid(&occupancy_error)) c.fail("occupancy." + occupancy_error);
   }
+  if (c.ok) {
+    std::string sub_error;
+    if (!path.is_valid(&sub_error)) c.fail("path." + sub_error);
+    else if (!semantic_buffer.is_valid(&sub_error)) c.fail("semantic_buffer." + sub_error);
+  }
+
   return c.ok;
 }
 
@@ -104,7 +116,9 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("sensor_range", o.sensor_range);
   r.get("coverage_rays", o.coverage_rays);
   r.get("unknown_depth", o.unknown_depth);
+  r.get("min_coverage_cells", o.min_coverage_cells);
   r.get("semantic_radius", o.semantic_radius);
+  r.get("effective_relevance", o.effective_relevance);
   r.get("semantic_saturation", o.semantic_saturation);
   r.get("screening_threshold", o.screening_threshold);
   r.get("min_marginal_score", o.min_marginal_score);
@@ -113,15 +127,18 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("tsp_max_iterations", o.tsp_max_iterations);
   r.get("waypoint_spacing", o.waypoint_spacing);
   r.get("viewpoint_reached", o.viewpoint_reached);
+  r.get("waypoint_reached", o.waypoint_reached);
+  r.get("global_max_distance", o.global_max_distance);
+  r.get("stuck_cycles", o.stuck_cycles);
   r.get("subregion_size", o.subregion_size);
   r.get("r_xy", o.r_xy);
   r.get("phase_one_threshold", o.phase_one_threshold);
   r.get("activation_threshold", o.activation_threshold);
+  r.get("region_semantic_weight", o.region_semantic_weight);
   r.get("region_switch_margin", o.region_switch_margin);
   r.get("global_samples_per_region", o.global_samples_per_region);
   r.get("global_regions_per_cycle", o.global_regions_per_cycle);
   r.get("semantic_alpha", o.semantic_alpha);
-  r.get("min_relevance", o.min_relevance);
   r.get("coverage_cells", o.coverage_cells);
   r.get("fov_radius", o.fov_radius);
   r.get("fov_angle_deg", o.fov_angle_deg);
@@ -132,16 +149,10 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("confirm_cluster_radius", o.confirm_cluster_radius);
   r.get("approach_distance", o.approach_distance);
   r.get("stop_distance", o.stop_distance);
-  {
-    auto occ = r.section("occupancy");
-    occ.get("resolution", o.occupancy.resolution);
-    occ.get("floor_z", o.occupancy.floor_z);
-    occ.get("obstacle_min_z", o.occupancy.obstacle_min_z);
-    occ.get("obstacle_max_z", o.occupancy.obstacle_max_z);
-    occ.get("max_range", o.occupancy.max_range);
-    occ.get("robot_radius", o.occupancy.robot_radius);
-    occ.finish();
-  }
+  r.get("approach_give_up_cycles", o.approach_give_up_cycles);
+  o.occupancy = mapping::read_occupancy_options(r.section("occupancy"));
+  o.path = mapping::read_path_options(r.section("path"));
+  o.semantic_buffer = mapping::read_semantic_buffer_options(r.section("semantic_buffer"));
   r.finish();
   std::string error;
   if (!o.is_valid(&error)) throw Error(source + ": " + error);

@@ -8,6 +8,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "ssr/mapping/occupancy_grid.hpp"
+#include "ssr/mapping/path_planner.hpp"
+#include "ssr/mapping/semantic_buffer.hpp"
 
 namespace ssr::planning::ssr_planner {
 
@@ -24,11 +26,13 @@ struct SsrOptions {
   double local_horizon_size = 10.0;  ///< side of the square local horizon centred on the robot [m]
   int viewpoint_samples = 120;       ///< random candidates per cycle in the local horizon
   double lambda1 = 1.0;              ///< λ1: weight of the normalised geometric coverage S_cov
-  double lambda2 = 1.0;              ///< λ2: weight of the normalised semantic density S_sem-density
+  double lambda2 = 0.2;              ///< λ2: weight of the normalised semantic density S_sem-density
   double sensor_range = 4.0;         ///< range of the visibility rays for S_cov [m]
   int coverage_rays = 120;           ///< rays cast around a viewpoint for S_cov
   double unknown_depth = 1.0;        ///< a ray counts unknown cells for at most this far past the known space [m]
+  int min_coverage_cells = 3;        ///< a viewpoint must see at least this many unobserved cells to be kept
   double semantic_radius = 1.5;      ///< r: radius of the semantic-density cylinder [m]
+  double effective_relevance = 0.2;  ///< a semantic point is "effective" for S_sem-density at this relevance
   double semantic_saturation = 8.0;  ///< S_sem-density normaliser: this many points give 1.0
   double screening_threshold = 0.05; ///< stage 1: candidates with S_viewpoint below this are dropped
   double min_marginal_score = 0.05;  ///< stage 2: greedy picks stop when the marginal score is below this
@@ -39,35 +43,41 @@ struct SsrOptions {
   int tsp_max_iterations = 2000;    ///< cap on 2-opt/Or-opt improvement passes
   double waypoint_spacing = 0.5;    ///< Command.path keeps a waypoint at least every this many metres
   double viewpoint_reached = 0.5;   ///< a tour viewpoint within this distance counts as visited [m]
+  double waypoint_reached = 0.3;    ///< an intermediate waypoint within this distance is dropped [m]
+  double global_max_distance = 60.0;  ///< path-distance bound of the robot's distance field [m]
+  int stuck_cycles = 20;            ///< no progress to a goal (or no motion) for this many cycles: give it up
 
   // --- region level (§III-C) -----------------------------------------------------------------
   double subregion_size = 4.0;           ///< side of one square sub-region C_i [m]
   double r_xy = 2.0;                     ///< r_xy: neighbourhood radius of the Gaussian search; σ = (√2/2)·r_xy
   double phase_one_threshold = 0.8;      ///< phase one returns the first point stronger than this
   double activation_threshold = 0.05;    ///< S̄_C above this puts C_i on the to-explore list
+  double region_semantic_weight = 1.0;   ///< weight of the region semantic score in S̄_C (paper: 1)
   double region_switch_margin = 0.2;     ///< keep the current target region unless another beats it by this fraction
   int global_samples_per_region = 4;     ///< viewpoints sampled in each region outside the local horizon
   int global_regions_per_cycle = 8;      ///< regions outside the horizon re-scored per cycle (round robin)
 
   // --- semantic cloud (§III-B) ---------------------------------------------------------------
-  double semantic_alpha = 1.0;        ///< α: dynamic relevance parameter in max(α·S_s, I_target)
-  double min_relevance = 0.05;        ///< I_target: floor of a point's relevance (never zero)
+  double semantic_alpha = 0.2;  ///< α in max(α·S_s, I_target): S_s detection confidence, I_target label relevance
 
   // --- coverage memory (§III-D) --------------------------------------------------------------
   int coverage_cells = 8;                  ///< N: each sub-region has N×N coverage cells
   double fov_radius = 3.0;                 ///< R: radius of the planar FOV sector [m]
   double fov_angle_deg = 87.0;             ///< α: full opening angle of the FOV sector [deg] (D435i)
-  double coverage_tau = 0.7;               ///< τ: leaving a region with cov ≥ τ makes it worthless
+  double coverage_tau = 0.4;               ///< τ: leaving a region with cov ≥ τ makes it worthless
   double heading_min_displacement = 0.05;  ///< below this displacement the previous heading is reused [m]
 
   // --- goal ----------------------------------------------------------------------------------
   double confirm_confidence = 0.5;   ///< c_min: detections of the target below this are ignored
-  int confirm_sightings = 2;         ///< k: cycles with a confident sighting needed to confirm
+  int confirm_sightings = 3;         ///< k: cycles with a confident sighting needed to confirm
   double confirm_cluster_radius = 1.0;  ///< sightings within this distance belong to one object [m]
   double approach_distance = 0.8;    ///< approach a free cell within this distance of the object [m]
   double stop_distance = 0.8;        ///< stop once the robot is within this distance of the object [m]
+  int approach_give_up_cycles = 40;  ///< replans without a path to the object before it is abandoned
 
   mapping::OccupancyOptions occupancy;  ///< the planner's own map (section `occupancy`)
+  mapping::PathOptions path;            ///< A* on that map (section `path`)
+  mapping::SemanticBufferOptions semantic_buffer;  ///< §III-A buffer (section `semantic_buffer`)
 
   /// Full FOV angle in radians.
   double fov_angle() const;

@@ -1,0 +1,48 @@
+// `ssrzson episodes`: generate a benchmark episode file (optionally generating the houses too).
+#include <cstdio>
+#include <memory>
+
+#include "cli_parse.hpp"
+#include "command.hpp"
+#include "ssr/eval/commands.hpp"
+
+namespace {
+
+struct Args {
+  std::vector<std::string> scenes;
+  std::string out;
+  int per_scene = 5;
+  std::uint64_t seed = 0;
+  std::string categories;
+  int generate = 0;
+  std::string size = "medium";
+};
+
+void setup(CLI::App& root) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = root.add_subcommand("episodes", "Generate benchmark episodes (JSONL) from scenes");
+  cmd->add_option("--scenes", args->scenes, "scene files and/or directories of *.json (with --generate: the directory to write houses into)")
+      ->required();
+  cmd->add_option("--out", args->out, "episodes file to write (JSONL)")->required();
+  cmd->add_option("--per-scene", args->per_scene, "episodes per scene")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed for starts, goals and phrasings")->capture_default_str();
+  cmd->add_option("--categories", args->categories, "comma-separated goal categories (default: the 6 HM3D ones)");
+  cmd->add_option("--generate", args->generate, "first generate N houses (seeds seed..seed+N-1) into --scenes DIR");
+  cmd->add_option("--size", args->size, "house size for --generate: small, medium, large")->capture_default_str();
+  cmd->callback([args] {
+    ssr::eval::EpisodesCommand c;
+    for (const auto& s : args->scenes) c.scenes.emplace_back(s);
+    c.out = args->out;
+    c.generation.per_scene = args->per_scene;
+    c.generation.seed = args->seed;
+    if (!args->categories.empty()) c.generation.categories = ssr::cli::split_list(args->categories, "--categories");
+    c.generate = args->generate;
+    c.house_size = args->size;
+    const auto report = ssr::eval::run_episodes_command(c);
+    std::printf("wrote %s\n%s", args->out.c_str(), report.summary().c_str());
+  });
+}
+
+ssr::cli::RegisterCommand reg(30, setup);
+
+}  // namespace

@@ -1,0 +1,50 @@
+// `ssrzson eval`: planners x episodes in parallel, resumable and shardable.
+#include <cstdio>
+#include <memory>
+
+#include "cli_parse.hpp"
+#include "command.hpp"
+#include "ssr/eval/commands.hpp"
+
+namespace {
+
+struct Args {
+  std::string episodes;
+  std::string planners;
+  int jobs = 0;
+  std::string shard = "0/1";
+  std::string out;
+  int max_steps = 0;
+  std::vector<std::string> set;
+};
+
+void setup(CLI::App& root) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = root.add_subcommand("eval", "Benchmark planners on an episode file");
+  cmd->add_option("--episodes", args->episodes, "episodes file (JSONL) from `ssrzson episodes`")->required();
+  cmd->add_option("--planners", args->planners, "comma-separated planners, e.g. frontier,random,oracle")->required();
+  cmd->add_option("--jobs", args->jobs, "worker threads (default: all cores)");
+  cmd->add_option("--shard", args->shard, "evaluate slice k/n (0-based), e.g. $SLURM_ARRAY_TASK_ID/8")->capture_default_str();
+  cmd->add_option("--out", args->out, "output directory (rerun with the same one to resume)")->required();
+  cmd->add_option("--max-steps", args->max_steps, "step budget (default 500)");
+  cmd->add_option("--set", args->set, "override: section.key=value (robot, lidar, camera, detector, episode, planner, <planner>)");
+  cmd->callback([args] {
+    ssr::eval::EvalCommand c;
+    c.episodes = args->episodes;
+    c.planners = ssr::cli::split_list(args->planners, "--planners");
+    if (args->jobs < 0) throw ssr::Error("--jobs must be >= 0");
+    c.jobs = args->jobs;
+    c.shard = ssr::eval::parse_shard(args->shard);
+    c.out = args->out;
+    if (args->max_steps > 0) c.max_steps = args->max_steps;
+    c.overrides = args->set;
+    const auto report = ssr::eval::run_eval_command(c);
+    std::printf("%zu run, %zu already done (of %zu in shard %s), %.1f s\n\n%s", report.ran, report.skipped_done,
+                report.planned, ssr::eval::to_string(c.shard).c_str(), report.wall_s,
+                ssr::eval::summary_table(report.summaries).c_str());
+  });
+}
+
+ssr::cli::RegisterCommand reg(50, setup);
+
+}  // namespace

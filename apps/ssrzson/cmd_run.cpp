@@ -1,0 +1,49 @@
+// `ssrzson run`: one episode with one planner; prints the outcome, writes trajectory + picture.
+#include <cstdio>
+#include <memory>
+
+#include "cli_parse.hpp"
+#include "command.hpp"
+#include "ssr/eval/commands.hpp"
+
+namespace {
+
+struct Args {
+  std::string scene;
+  std::string instruction;
+  std::string start;
+  std::string planner = "frontier";
+  std::uint64_t seed = 0;
+  std::string out;
+  int max_steps = 0;
+  std::vector<std::string> set;
+};
+
+void setup(CLI::App& root) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = root.add_subcommand("run", "Run one episode: a planner, a scene, an instruction");
+  cmd->add_option("--scene", args->scene, "scene JSON file")->required();
+  cmd->add_option("--instruction", args->instruction, "what the person says, e.g. \"Help me find the toilet\"")->required();
+  cmd->add_option("--start", args->start, "start pose x,y,yaw (m, m, rad); default: drawn from --seed");
+  cmd->add_option("--planner", args->planner, "planner name (oracle, frontier, random, ssr, ...)")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "episode seed (sensor noise, detector, start)")->capture_default_str();
+  cmd->add_option("--out", args->out, "directory for trajectory.json and topdown.png");
+  cmd->add_option("--max-steps", args->max_steps, "step budget (default 500)");
+  cmd->add_option("--set", args->set, "override: section.key=value (robot, lidar, camera, detector, episode, planner)");
+  cmd->callback([args] {
+    ssr::eval::RunCommand c;
+    c.scene = args->scene;
+    c.instruction = args->instruction;
+    if (!args->start.empty()) c.start = ssr::cli::parse_pose(args->start);
+    c.planner = args->planner;
+    c.seed = args->seed;
+    c.out = args->out;
+    if (args->max_steps > 0) c.max_steps = args->max_steps;
+    c.overrides = args->set;
+    std::fputs(ssr::eval::run_run_command(c).c_str(), stdout);
+  });
+}
+
+ssr::cli::RegisterCommand reg(40, setup);
+
+}  // namespace

@@ -1,0 +1,119 @@
+// Mapping hot paths that run every control cycle: scan integration, A*, distance field, frontiers.
+// Run: build/<dir>/bench/mapping_bench
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "ssr/core/random.hpp"
+#include "ssr/mapping/distance_field.hpp"
+#include "ssr/mapping/occupancy_grid.hpp"
+#include "ssr/mapping/path_planner.hpp"
+
+namespace {
+
+using ssr::Vec2;
+using ssr::Vec3;
+using ssr::mapping::CellState;
+using ssr::mapping::OccupancyGrid;
+
+// A 12 x 10 x 2.6 m box room seen by a lidar 0.4 m above the floor: `n` rays with elevations in
+// [-7, 52] degrees (Mid-360-like), ending on the floor, walls or ceiling.
+ssr::PointCloud room_scan(const Vec3& origin, int n, std::uint64_t seed) {
+  ssr::Rng rng(seed);
+  const double xmin = -6.0, xmax = 6.0, ymin = -5.0, ymax = 5.0, zmax = 2.6;
+  ssr::PointCloud points;
+  points.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double az = rng.uniform(-M_PI, M_PI);
+    const double el = rng.uniform(-7.0, 52.0) * M_PI / 180.0;
+    const Vec3 d{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+    double t = 1e9;
+    auto hit = [&](double o, double dv, double lo, double hi) {
+      if (dv > 0) t = std::min(t, (hi - o) / dv);
+      if (dv < 0) t = std::min(t, (lo - o) / dv);
+    };
+    hit(origin.x, d.x, xmin, xmax);
+    hit(origin.y, d.y, ymin, ymax);
+    hit(origin.z, d.z, 0.0, zmax);
+    points.push_back(origin + d * t);
+  }
+  return points;
+}
+
+// A 30 x 30 m floor of 5 x 5 m rooms joined by 1 m doors, fully known.
+OccupancyGrid house_30m() {
+  OccupancyGrid grid;
+  grid.mark_free_disc({15.0, 15.0}, 22.0);
+  for (int i = 0; i <= 300; ++i) {
+    for (int k = 0; k <= 6; ++k) {
+      const int wall = k * 50;
+      const bool door = (i % 50) >= 20 && (i % 50) < 30;
+      if (!door || k == 0 || k == 6) {
+        grid.set_cell({wall, i}, CellState::kOccupied);
+        grid.set_cell({i, wall}, CellState::kOccupied);
+      }
+    }
+  }
+  return grid;
+}
+
+void BM_IntegrateScan10k(benchmark::State& state) {
+  const Vec3 origin{0.3, -0.2, 0.4};
+  const auto scan = room_scan(origin, 10000, 1);
+  OccupancyGrid grid;
+  grid.integrate(origin, scan);  // steady state: the grid already covers the room
+  for (auto _ : state) {
+    auto stats = grid.integrate(origin, scan);
+    benchmark::DoNotOptimize(stats);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(scan.size()));
+}
+BENCHMARK(BM_IntegrateScan10k)->Unit(benchmark::kMillisecond);
+
+void BM_IntegrateScan10kFreshGrid(benchmark::State& state) {
+  const Vec3 origin{0.3, -0.2, 0.4};
+  const auto scan = room_scan(origin, 10000, 1);
+  for (auto _ : state) {
+    OccupancyGrid grid;
+    auto stats = grid.integrate(origin, scan);
+    benchmark::DoNotOptimize(stats);
+  }
+}
+BENCHMARK(BM_IntegrateScan10kFreshGrid)->Unit(benchmark::kMillisecond);
+
+void BM_AStarAcross30m(benchmark::State& state) {
+  const OccupancyGrid grid = house_30m();
+  ssr::mapping::PathPlanner planner;
+  std::size_t expansions = 0;
+  for (auto _ : state) {
+    auto r = planner.plan(grid, {1.0, 1.0}, {29.0, 29.0});
+    if (!r.ok()) state.SkipWithError("no path");
+    expansions = r.expansions;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["expansions"] = static_cast<double>(expansions);
+}
+BENCHMARK(BM_AStarAcross30m)->Unit(benchmark::kMillisecond);
+
+void BM_DistanceField(benchmark::State& state) {
+  const OccupancyGrid grid = house_30m();
+  ssr::mapping::DistanceField field;
+  const double max_distance = static_cast<double>(state.range(0));
+  for (auto _ : state) {
+    field.compute(grid, {12.5, 12.5}, {.max_distance = max_distance});
+    benchmark::DoNotOptimize(field.reached().size());
+  }
+  state.counters["reached"] = static_cast<double>(field.reached().size());
+}
+// From the middle of a central room: 15 m is a 30 m window; 60 m reaches the whole 30 x 30 m house.
+BENCHMARK(BM_DistanceField)->Arg(15)->Arg(60)->Unit(benchmark::kMillisecond);
+
+void BM_FrontierClusters(benchmark::State& state) {
+  OccupancyGrid grid;
+  const Vec3 origin{0.3, -0.2, 0.4};
+  grid.integrate(origin, room_scan(origin, 10000, 1));
+  for (auto _ : state) benchmark::DoNotOptimize(grid.frontier_clusters());
+}
+BENCHMARK(BM_FrontierClusters)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -1,0 +1,98 @@
+#include "ssr/eval/bootstrap.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ssr/core/error.hpp"
+#include "ssr/core/random.hpp"
+
+namespace ssr::eval {
+namespace {
+
+constexpr std::uint64_t kFnvOffset = 1469598103934665603ULL;
+constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
+
+double mean_of(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
+void check(const BootstrapOptions& options) {
+  std::string error;
+  if (!options.is_valid(&error)) throw Error("bootstrap: " + error);
+}
+
+// The interval of the mean of `values` from resampled means; the caller supplies the estimate.
+Interval percentile_interval(const std::vector<double>& values, const BootstrapOptions& options, std::uint64_t stream) {
+  Interval out;
+  out.n = static_cast<int>(values.size());
+  out.estimate = mean_of(values);
+  if (values.empty()) return out;
+  Rng rng(Rng::mix(options.seed, stream));
+  const auto n = values.size();
+  std::vector<double> means(static_cast<std::size_t>(options.resamples));
+  for (auto& m : means) {
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) sum += values[rng.below(n)];
+    m = sum / static_cast<double>(n);
+  }
+  std::sort(means.begin(), means.end());
+  const double tail = (1.0 - options.confidence) / 2.0;
+  out.lo = sorted_quantile(means, tail);
+  out.hi = sorted_quantile(means, 1.0 - tail);
+  return out;
+}
+
+}  // namespace
+
+bool BootstrapOptions::is_valid(std::string* error) const {
+  if (resamples < 1) {
+    if (error) *error = "resamples must be >= 1, got " + std::to_string(resamples);
+    return false;
+  }
+  if (!(confidence > 0 && confidence < 1)) {
+    if (error) *error = "confidence must be in (0, 1), got " + std::to_string(confidence);
+    return false;
+  }
+  return true;
+}
+
+double sorted_quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) throw Error("sorted_quantile: empty sample");
+  const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(pos));
+  const auto above = std::min(below + 1, sorted.size() - 1);
+  const double frac = pos - static_cast<double>(below);
+  return sorted[below] + frac * (sorted[above] - sorted[below]);
+}
+
+std::uint64_t bootstrap_stream(const std::string& label) {
+  std::uint64_t h = kFnvOffset;
+  for (unsigned char c : label) {
+    h ^= c;
+    h *= kFnvPrime;
+  }
+  return h;
+}
+
+Interval bootstrap_mean(const std::vector<double>& values, const BootstrapOptions& options, std::uint64_t stream) {
+  check(options);
+  for (double v : values) {
+    if (!std::isfinite(v)) throw Error("bootstrap_mean: non-finite value in sample");
+  }
+  return percentile_interval(values, options, stream);
+}
+
+Interval bootstrap_paired_difference(const std::vector<double>& a, const std::vector<double>& b,
+                                     const BootstrapOptions& options, std::uint64_t stream) {
+  if (a.size() != b.size()) {
+    throw Error("bootstrap_paired_difference: " + std::to_string(a.size()) + " vs " + std::to_string(b.size()) +
+                " values (pairs must match)");
+  }
+  std::vector<double> diff(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) diff[i] = a[i] - b[i];
+  return bootstrap_mean(diff, options, stream);
+}
+
+}  // namespace ssr::eval

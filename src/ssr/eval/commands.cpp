@@ -1,0 +1,187 @@
+#include "ssr/eval/commands.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "ssr/core/error.hpp"
+#include "ssr/core/file_io.hpp"
+#include "ssr/eval/episode_output.hpp"
+#include "ssr/planning/policy.hpp"
+#include "ssr/sim/house_generator.hpp"
+
+namespace ssr::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+RunOptions run_options_from(const Overrides& overrides, std::optional<int> max_steps, bool record_steps) {
+  YAML::Node sim = YAML::Clone(overrides.sim);
+  if (max_steps) sim["episode"]["max_steps"] = *max_steps;
+  RunOptions o = read_run_options(sim, "--set");
+  o.record_steps = record_steps;
+  return o;
+}
+
+std::string stem_of(const fs::path& p) { return p.stem().string(); }
+
+// Scene path as stored in an episode: relative to the episodes file when possible.
+std::string stored_scene_path(const fs::path& scene, const fs::path& episodes_file) {
+  const auto base = fs::absolute(episodes_file).parent_path();
+  const auto rel = fs::relative(fs::absolute(scene), base);
+  return rel.empty() ? fs::absolute(scene).string() : rel.string();
+}
+
+std::shared_ptr<reasoning::Reasoner> default_reasoner() { return reasoning::make_reasoner(reasoning::ReasoningOptions{}); }
+
+}  // namespace
+
+std::vector<fs::path> expand_scene_paths(const std::vector<fs::path>& inputs) {
+  std::vector<fs::path> out;
+  for (const auto& in : inputs) {
+    if (fs::is_directory(in)) {
+      std::vector<fs::path> files;
+      for (const auto& entry : fs::directory_iterator(in)) {
+        if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
+      }
+      std::sort(files.begin(), files.end());
+      if (files.empty()) throw Error("--scenes " + in.string() + ": directory holds no *.json scene");
+      out.insert(out.end(), files.begin(), files.end());
+    } else if (fs::is_regular_file(in)) {
+      out.push_back(in);
+    } else {
+      throw Error("--scenes " + in.string() + ": no such file or directory");
+    }
+  }
+  return out;
+}
+
+GenerationReport run_episodes_command(const EpisodesCommand& command) {
+  if (command.out.empty()) throw Error("episodes: --out is required");
+  std::vector<fs::path> inputs = command.scenes;
+  if (command.generate > 0) {
+    if (inputs.size() != 1) throw Error("episodes --generate: give exactly one --scenes directory to write houses into");
+    const auto size = sim::parse_house_size(command.house_size);
+    if (!size) throw Error("--size '" + command.house_size + "': expected small, medium or large");
+    sim::HouseGeneratorOptions options;
+    options.size = *size;
+    fs::create_directories(inputs[0]);
+    for (int i = 0; i < command.generate; ++i) {
+      const std::uint64_t seed = command.generation.seed + static_cast<std::uint64_t>(i);
+      char name[64];
+      std::snprintf(name, sizeof name, "house_%s_%04llu.json", command.house_size.c_str(),
+                    static_cast<unsigned long long>(seed));
+      const auto path = inputs[0] / name;
+      if (!fs::exists(path)) write_file_atomic(path, sim::scene_to_json(sim::generate_house(seed, options)));
+    }
+  }
+  const auto files = expand_scene_paths(inputs);
+  std::vector<SceneSource> sources;
+  std::set<std::string> stems;
+  for (const auto& f : files) {
+    std::string stem = stem_of(f);
+    if (!stems.insert(stem).second) throw Error("--scenes: two scenes named '" + stem + "' (episode ids would clash)");
+    sources.push_back({std::make_shared<const SceneTruth>(sim::load_scene(f)), stored_scene_path(f, command.out), stem});
+  }
+  auto report = generate_episodes(sources, command.generation);
+  write_episodes(command.out, report.episodes);
+  return report;
+}
+
+std::string run_run_command(const RunCommand& command) {
+  const auto overrides = Overrides::parse(command.overrides);
+  const auto options = run_options_from(overrides, command.max_steps, true);
+  const SceneTruth truth(sim::load_scene(command.scene));
+  auto reasoner = default_reasoner();
+  const std::string category = parse_goal_category(*reasoner, command.instruction);
+  if (category.empty()) throw Error("--instruction \"" + command.instruction + "\": names no object the planner knows");
+
+  Episode episode;
+  episode.id = stem_of(command.scene) + "-run";
+  episode.scene = command.scene.string();
+  episode.goal_category = category;
+  episode.instruction = command.instruction;
+  episode.seed = command.seed;
+  const auto field = truth.goal_field(category);
+  if (!field->has_sources()) throw Error("scene " + command.scene.string() + " has no reachable '" + category + "'");
+  if (command.start) {
+    episode.start = *command.start;
+  } else {
+    EpisodeGenOptions gen;
+    gen.per_scene = 1;
+    gen.seed = command.seed;
+    gen.categories = {category};
+    const auto report = generate_episodes({{std::shared_ptr<const SceneTruth>(&truth, [](const SceneTruth*) {}),
+                                            episode.scene, stem_of(command.scene)}},
+                                          gen);
+    if (report.episodes.empty()) throw Error("could not draw a start for '" + category + "':\n" + report.summary());
+    episode.start = report.episodes.front().start;
+  }
+  episode.geodesic_distance = field->distance(episode.start.position());
+
+  PlannerSpec spec{command.planner, overrides.planner_config(command.planner), reasoner};
+  const auto run = run_episode(truth, episode, spec, options);
+  std::string text = format_outcome(run);
+  if (!command.out.empty()) {
+    write_file_atomic(command.out / "trajectory.json", trajectory_to_json(episode, run));
+    write_topdown_png(truth, episode, run, command.out / "topdown.png");
+    text += "wrote " + (command.out / "trajectory.json").string() + " and " + (command.out / "topdown.png").string() + "\n";
+  }
+  return text;
+}
+
+HarnessReport run_eval_command(const EvalCommand& command) {
+  if (command.planners.empty()) throw Error("eval: --planners is empty");
+  const auto episodes = read_episodes(command.episodes);
+  if (episodes.empty()) throw Error("eval: " + command.episodes.string() + " holds no episodes");
+  const auto overrides = Overrides::parse(command.overrides);
+  const auto options = run_options_from(overrides, command.max_steps, false);
+  // Fail fast on an unknown planner or a bad planner config, before any episode runs.
+  auto reasoner = default_reasoner();
+  std::map<std::string, PlannerSpec> specs;
+  for (const auto& name : command.planners) {
+    specs[name] = PlannerSpec{name, overrides.planner_config(name), reasoner};
+    if (name != "oracle") planning::make_policy(name, {specs[name].config, reasoner, 0});
+  }
+
+  RunSettings settings;
+  settings.episodes_file = command.episodes.string();
+  settings.episodes_hash = content_hash(read_file(command.episodes));
+  settings.episode_count = episodes.size();
+  settings.planners = command.planners;
+  settings.overrides = command.overrides;
+  settings.max_steps = options.max_steps;
+  YAML::Emitter detector_yaml;
+  detector_yaml << embedded_config_yaml("detector.yaml");
+  settings.detector_config_hash = content_hash(detector_yaml.c_str());
+
+  HarnessOptions harness;
+  harness.out_dir = command.out;
+  harness.jobs = command.jobs;
+  harness.shard = command.shard;
+  SceneCache cache;
+  const auto episodes_file = command.episodes;
+  auto run = [&](const Episode& e, const std::string& planner) {
+    const auto truth = cache.get(resolve_scene_path(e, episodes_file));
+    return run_episode(*truth, e, specs.at(planner), options).result;
+  };
+  return run_harness(episodes, settings, harness, run);
+}
+
+std::string summary_table(const std::vector<PlannerSummary>& summaries) { return summary_to_markdown(summaries); }
+
+std::string run_demo_command(const DemoCommand& command) {
+  bool have_ssr = false;
+  for (const auto& info : planning::registered_policies()) have_ssr = have_ssr || info.name == "ssr";
+  const fs::path scene_path = command.out / "demo_house.json";
+  write_file_atomic(scene_path, sim::scene_to_json(sim::generate_house(command.house_seed)));
+  RunCommand run;
+  run.scene = scene_path;
+  run.instruction = command.instruction;
+  run.planner = have_ssr ? "ssr" : "frontier";
+  run.seed = command.house_seed;
+  run.out = command.out;
+  return "demo: generated medium house (seed " + std::to_string(command.house_seed) + "), planner " + run.planner +
+         (have_ssr ? "" : " (ssr not registered)") + "\n" + run_run_command(run);
+}
+
+}  // namespace ssr::eval

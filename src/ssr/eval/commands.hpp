@@ -1,0 +1,65 @@
+#pragma once
+// Library side of the `episodes`, `run`, `eval`, `merge` and `demo` subcommands: the CLI parses
+// flags into these structs and calls one function; everything else happens here.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ssr/core/geometry.hpp"
+#include "ssr/eval/episode_generator.hpp"
+#include "ssr/eval/harness.hpp"
+#include "ssr/eval/runner.hpp"
+
+namespace ssr::eval {
+
+struct EpisodesCommand {
+  std::vector<std::filesystem::path> scenes;  ///< files and/or directories (*.json, sorted)
+  std::filesystem::path out;                  ///< episodes.jsonl
+  EpisodeGenOptions generation;
+  int generate = 0;                           ///< > 0: first generate this many houses into scenes[0]
+  std::string house_size = "medium";
+};
+/// Writes the episodes file; returns the report (its summary() is what the CLI prints).
+GenerationReport run_episodes_command(const EpisodesCommand& command);
+
+struct RunCommand {
+  std::filesystem::path scene;
+  std::string instruction;
+  std::optional<Pose2> start;     ///< none: a deterministic start drawn from the seed
+  std::string planner = "frontier";
+  std::uint64_t seed = 0;
+  std::filesystem::path out;      ///< empty: write nothing
+  std::optional<int> max_steps;
+  std::vector<std::string> overrides;
+};
+/// Runs one episode, writes DIR/trajectory.json and DIR/topdown.png; returns the printed text.
+std::string run_run_command(const RunCommand& command);
+
+struct EvalCommand {
+  std::filesystem::path episodes;
+  std::vector<std::string> planners;
+  int jobs = 0;
+  ShardSpec shard;
+  std::filesystem::path out;
+  std::vector<std::string> overrides;
+  std::optional<int> max_steps;
+};
+/// Runs the harness with the real runner; returns the report.
+HarnessReport run_eval_command(const EvalCommand& command);
+/// summary.md text, for printing after eval/merge.
+std::string summary_table(const std::vector<PlannerSummary>& summaries);
+
+struct DemoCommand {
+  std::filesystem::path out = "demo-out";
+  std::uint64_t house_seed = 7;
+  std::string instruction = "Someone might need a chair";
+};
+/// Best available planner (`ssr` if registered, else `frontier`) on a generated medium house.
+std::string run_demo_command(const DemoCommand& command);
+
+/// Expands files/directories into a sorted list of scene files.
+std::vector<std::filesystem::path> expand_scene_paths(const std::vector<std::filesystem::path>& inputs);
+
+}  // namespace ssr::eval

@@ -1,0 +1,31 @@
+#pragma once
+// `oracle`: the upper bound. It reads ground truth (the geodesic field to the goal's view cells)
+// and drives the shortest path, stopping once it stands on a view cell. It lives in eval, not in
+// planning, precisely because it cheats; reports label it "upper bound".
+#include <memory>
+
+#include "ssr/planning/policy.hpp"
+#include "ssr/sim/geodesic.hpp"
+
+namespace ssr::eval {
+
+struct OracleOptions {
+  double stop_distance = 0.05;      ///< stop when the field value at the robot is at most this (m)
+  double waypoint_tolerance = 0.1;  ///< the robot's; used to nudge past a consumed last waypoint
+  double nudge = 0.15;              ///< short step (m) past a consumed last waypoint or out of a corner
+};
+
+class OraclePolicy final : public planning::Policy {
+ public:
+  explicit OraclePolicy(std::shared_ptr<const sim::GeodesicField> goal_field, OracleOptions options = {});
+  void reset(const Goal& goal) override;
+  Command step(const Observation& obs) override;
+  planning::PlannerStats stats() const override;
+
+ private:
+  std::shared_ptr<const sim::GeodesicField> field_;
+  OracleOptions options_;
+  std::int64_t cycles_ = 0;
+};
+
+}  // namespace ssr::eval

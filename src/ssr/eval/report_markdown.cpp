@@ -1,0 +1,107 @@
+// summary.md: Table I layout with bootstrap intervals, per-category SR, paired comparison, notes.
+#include <cstdio>
+#include <set>
+
+#include "ssr/eval/report.hpp"
+
+namespace ssr::eval {
+namespace {
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// "62.3 [56.7, 68.0]" with every number multiplied by `scale`.
+std::string with_ci(const Interval& i, int digits, double scale = 1.0) {
+  if (i.n == 0) return "-";
+  return fixed(scale * i.estimate, digits) + " [" + fixed(scale * i.lo, digits) + ", " + fixed(scale * i.hi, digits) + "]";
+}
+
+std::string signed_ci(const Interval& i, int digits, double scale = 1.0) {
+  if (i.n == 0) return "-";
+  auto s = [&](double v) {
+    std::string out(v > 0 ? "+" : "");
+    out += fixed(scale * v, digits);
+    return out;
+  };
+  return s(i.estimate) + " [" + s(i.lo) + ", " + s(i.hi) + "]";
+}
+
+std::string main_table(const Report& report) {
+  const std::string ci = fixed(100.0 * report.options.bootstrap.confidence, 0) + " % CI";
+  std::string md = "| Method | Episodes | SR (%) [" + ci + "] | SPL [" + ci + "] | SoftSPL [" + ci + "] | DTS (m) [" + ci +
+                   "] | Steps | Plan ms (p95) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (std::size_t k = 0; k < report.summaries.size(); ++k) {
+    const auto& s = report.summaries[k];
+    const auto& i = report.intervals[k];
+    const std::string label = s.planner == "oracle" ? "oracle (upper bound)" : s.planner;
+    md += "| " + label + " | " + std::to_string(s.episodes) + " | " + with_ci(i.sr, 1, 100.0) + " | " +
+          with_ci(i.spl, 3) + " | " + with_ci(i.soft_spl, 3) + " | " + with_ci(i.dts, 2) + " | " +
+          fixed(s.mean_steps, 1) + " | " + fixed(s.planning_ms_p95, 2) + " |\n";
+  }
+  return md;
+}
+
+std::string category_table(const Report& report) {
+  std::set<std::string> categories;
+  for (const auto& s : report.summaries) {
+    for (const auto& [cat, c] : s.categories) categories.insert(cat);
+  }
+  std::string md = "| Method |";
+  for (const auto& c : categories) md.append(" ").append(c).append(" |");
+  md += "\n|---|";
+  for (std::size_t i = 0; i < categories.size(); ++i) md += "---:|";
+  md += "\n";
+  for (const auto& s : report.summaries) {
+    md.append("| ").append(s.planner).append(" |");
+    for (const auto& c : categories) {
+      const auto it = s.categories.find(c);
+      if (it == s.categories.end()) md += " - |";
+      else md.append(" ").append(fixed(100.0 * it->second.sr, 1)).append(" (").append(std::to_string(it->second.episodes)).append(") |");
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+std::string paired_table(const Report& report) {
+  const std::string& ref = report.options.reference;
+  if (report.paired.empty()) {
+    return "No results for `" + ref + "` (or no other planner): paired comparison skipped.\n";
+  }
+  std::string md = "Differences are `" + ref + "` minus the method on the episodes both ran (positive: `" + ref +
+                   "` did better).\n\n| Method | Pairs | ΔSR (pp) [CI] | SR verdict | ΔSPL [CI] | SPL verdict |\n"
+                   "|---|---:|---:|---|---:|---|\n";
+  for (const auto& p : report.paired) {
+    md += "| " + p.planner + " | " + std::to_string(p.pairs) + " | " + signed_ci(p.sr_diff, 1, 100.0) + " | " +
+          paired_verdict(p.sr_diff, ref, p.planner) + " | " + signed_ci(p.spl_diff, 3) + " | " +
+          paired_verdict(p.spl_diff, ref, p.planner) + " |\n";
+  }
+  return md;
+}
+
+}  // namespace
+
+std::string report_to_markdown(const Report& report) {
+  const auto& b = report.options.bootstrap;
+  std::string md = "# Object navigation results\n\n" + main_table(report);
+  md += "\n## Success rate (%) per goal category\n\nCells: SR (episodes).\n\n" + category_table(report);
+  md += "\n## Paired comparison against `" + report.options.reference + "`\n\n" + paired_table(report);
+  md += "\n## Notes\n\n";
+  md += "- " + std::to_string(report.results) + " result lines (planner x episode) over " +
+        std::to_string(report.summaries.size()) + " planner(s)";
+  if (report.torn_lines) md += "; " + std::to_string(report.torn_lines) + " torn last line dropped";
+  md += ".\n";
+  md += "- Intervals: percentile bootstrap over episodes, " + std::to_string(b.resamples) + " resamples, " +
+        fixed(100.0 * b.confidence, 0) + " % two-sided, seed " + std::to_string(b.seed) +
+        "; the paired comparison resamples episodes as pairs.\n";
+  md += "- SR: stopped within the success distance of a goal instance. SPL/SoftSPL: Habitat definitions. DTS: "
+        "geodesic distance to the nearest goal view cell at the end (episodes whose end is unreachable left out). "
+        "Plan ms (p95): mean over episodes of each episode's p95 planning time.\n";
+  md += "- Definitions: docs/evaluation.md; how to read this file: docs/reports.md.\n";
+  return md;
+}
+
+}  // namespace ssr::eval

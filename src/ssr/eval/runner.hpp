@@ -1,0 +1,88 @@
+#pragma once
+// One closed-loop episode: robot + sensors + detector feed a Policy until it stops or the step
+// budget runs out, then the metrics are computed against ground truth (docs/evaluation.md).
+//
+// Per cycle t = 0, 1, ...: sense at the current pose (lidar scan, camera frame -> detector), call
+// Policy::step (timed), then, unless it said stop, execute one robot step of its path. The
+// episode ends on `stop` or after max_steps robot steps. `steps` counts robot steps.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "ssr/eval/episode.hpp"
+#include "ssr/eval/result.hpp"
+#include "ssr/eval/scene_truth.hpp"
+#include "ssr/planning/policy.hpp"
+#include "ssr/reasoning/reasoner.hpp"
+#include "ssr/sim/depth_camera.hpp"
+#include "ssr/sim/detector.hpp"
+#include "ssr/sim/lidar.hpp"
+#include "ssr/sim/robot.hpp"
+
+namespace ssr::eval {
+
+/// Simulator and protocol settings shared by every planner of a run.
+struct RunOptions {
+  int max_steps = 500;            ///< Habitat ObjectNav budget
+  double step_period_s = 0.5;     ///< simulated seconds per cycle (Observation::time)
+  MetricOptions metrics;
+  sim::RobotOptions robot;
+  sim::LidarOptions lidar;
+  sim::DepthCameraOptions camera;
+  sim::DetectorOptions detector;
+  bool record_steps = false;      ///< keep per-step records (run command, replays)
+  bool is_valid(std::string* error) const;
+};
+
+/// Builds RunOptions from a YAML mapping with optional sections episode {max_steps,
+/// step_period_s, success_tolerance}, robot, lidar, camera, detector; detector defaults come from
+/// configs/detector.yaml. Unknown keys throw.
+RunOptions read_run_options(const YAML::Node& root, const std::string& source);
+
+/// Routes --set assignments: "robot.*", "lidar.*", "camera.*", "detector.*", "episode.*" go to
+/// the simulator options; "planner.*" applies to every planner; "<planner>.*" to that planner.
+struct Overrides {
+  YAML::Node sim;                                  ///< sections for read_run_options
+  std::vector<std::pair<std::string, std::string>> planner;  ///< (planner or "planner", key=value)
+  static Overrides parse(const std::vector<std::string>& assignments);
+  /// The planner's config: configs/<name>.yaml if built in, then the matching overrides.
+  YAML::Node planner_config(const std::string& planner) const;
+};
+
+/// What a policy is made from, besides the episode.
+struct PlannerSpec {
+  std::string name;                                ///< "oracle" or a registered planner
+  YAML::Node config;                               ///< planner options (may be null)
+  std::shared_ptr<reasoning::Reasoner> reasoner;   ///< parses instructions; shared, thread-safe
+};
+
+struct StepRecord {
+  int cycle = 0;
+  Pose2 pose;                   ///< when the observation was taken
+  std::vector<Vec2> path;       ///< commanded
+  bool stop = false;
+  std::string reason;
+  int detections = 0;
+  int goal_detections = 0;      ///< detections labelled with the planner's goal category
+  double planner_ms = 0;
+  bool collided = false;        ///< during the robot step that followed
+};
+
+struct EpisodeRun {
+  EpisodeResult result;
+  std::vector<StepRecord> steps;           ///< only with record_steps
+  std::vector<Vec2> positions;             ///< start, then after every robot step
+  Pose2 final_pose;
+  planning::PlannerSnapshot final_snapshot;  ///< the planner's view at the end
+};
+
+/// Runs one episode. Throws ssr::Error on bad input (unknown planner, non-navigable start).
+EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const PlannerSpec& planner,
+                       const RunOptions& options);
+
+/// Parses an instruction with the reasoner; "" when it names no known object.
+std::string parse_goal_category(reasoning::Reasoner& reasoner, const std::string& instruction);
+
+}  // namespace ssr::eval

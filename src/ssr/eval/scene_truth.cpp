@@ -1,0 +1,60 @@
+#include "ssr/eval/scene_truth.hpp"
+
+#include <cmath>
+
+#include "ssr/core/error.hpp"
+
+namespace ssr::eval {
+
+bool TruthOptions::is_valid(std::string* error) const {
+  if (!nav.is_valid(error)) return false;
+  if (!(success_distance > 0) || !std::isfinite(success_distance)) {
+    if (error) *error = "success_distance must be > 0, got " + std::to_string(success_distance);
+    return false;
+  }
+  return true;
+}
+
+SceneTruth::SceneTruth(sim::Scene scene, TruthOptions options) : scene_(std::move(scene)), options_(options) {
+  std::string error;
+  if (!options_.is_valid(&error)) throw Error("scene ground truth options: " + error);
+  grid_ = std::make_unique<sim::NavGrid>(scene_, options_.nav);
+  caster_ = std::make_unique<sim::RayCaster>(scene_);
+  std::size_t best = 0;
+  for (int label = 0; label < grid_->component_count(); ++label) {
+    if (grid_->component_size(label) > best) {
+      best = grid_->component_size(label);
+      main_component_ = label;
+    }
+  }
+  if (main_component_ == sim::NavGrid::kNoComponent) throw Error("scene '" + scene_.name + "' has no navigable floor");
+}
+
+std::shared_ptr<const sim::GeodesicField> SceneTruth::goal_field(const std::string& category) const {
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = fields_.find(category); it != fields_.end()) return it->second;
+  }
+  // Built outside the lock (a few ms); a racing duplicate is identical and simply dropped.
+  auto cells = sim::goal_view_cells(*grid_, scene_, category, options_.success_distance);
+  auto field = std::make_shared<const sim::GeodesicField>(*grid_, cells);
+  std::lock_guard lock(mutex_);
+  return fields_.emplace(category, std::move(field)).first->second;
+}
+
+int SceneTruth::instance_count(const std::string& category) const {
+  int n = 0;
+  for (const auto& o : scene_.objects) n += o.category == category ? 1 : 0;
+  return n;
+}
+
+std::shared_ptr<const SceneTruth> SceneCache::get(const std::filesystem::path& path) {
+  const std::string key = std::filesystem::weakly_canonical(path).string();
+  std::lock_guard lock(mutex_);
+  if (auto it = scenes_.find(key); it != scenes_.end()) return it->second;
+  auto truth = std::make_shared<const SceneTruth>(sim::load_scene(path), options_);
+  scenes_.emplace(key, truth);
+  return truth;
+}
+
+}  // namespace ssr::eval

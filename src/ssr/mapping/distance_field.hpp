@@ -1,0 +1,96 @@
+#pragma once
+// Path distances from one source to every cell reachable within a bound (Dijkstra on the inflated
+// occupancy grid, the same 8-connected moves without corner cutting as the A* planner, so
+// distance(c) equals PathResult::grid_length for a goal in cell c). One computation answers many
+// queries: distances from the robot to all viewpoints for a TSP matrix, the nearest reachable
+// frontier, paths to any reached cell.
+//
+// Search buffers cover a window of +-max_distance around the source (clipped to the grid) and are
+// reused between computations. The queue is a ring of buckets 1/8 cell-length wide: every move
+// costs at least one cell, so when a bucket comes up no cell in it can still improve (exact
+// Dijkstra without a heap); each small bucket is sorted so cells come out in distance order. Errors
+// (STYLE §5): an unreachable cell is std::nullopt; invalid options, non-finite input or querying a
+// path on a grid that changed since compute() throw.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ssr/core/geometry.hpp"
+#include "ssr/mapping/occupancy_grid.hpp"
+
+namespace ssr::mapping {
+
+struct DistanceFieldOptions {
+  double max_distance = 30.0;           ///< metres of path length; farther cells are not reached
+  bool unknown_is_traversable = false;  ///< as in PathOptions
+  double snap_radius =
+      0.5;  ///< as in PathOptions: a blocked source moves to the nearest enterable cell
+  bool is_valid(std::string* error) const;
+};
+
+class DistanceField {
+ public:
+  /// Computes distances from `source`. Returns false (and an empty field) when no enterable cell
+  /// is within snap_radius of the source.
+  bool compute(const OccupancyGrid& grid, const Vec2& source,
+               const DistanceFieldOptions& options = {});
+
+  bool valid() const { return valid_; }
+  CellIndex source_cell() const { return source_cell_; }
+  bool source_snapped() const { return source_snapped_; }
+  /// Metres from the source cell centre to the centre of `c` along the shortest 8-connected path;
+  /// nullopt if `c` was not reached (blocked, disconnected or beyond max_distance).
+  std::optional<double> distance(const CellIndex& c) const;
+  /// Distance to the cell containing `p`.
+  std::optional<double> distance_to(const Vec2& p) const;
+  /// Every reached cell, in order of increasing distance (the source cell first).
+  const std::vector<CellIndex>& reached() const { return reached_; }
+  /// The nearest reached cell satisfying `pred(CellIndex)`, e.g. a cell next to a frontier.
+  template <typename Pred>
+  std::optional<CellIndex> nearest_reached(Pred&& pred) const {
+    for (const CellIndex& c : reached_) {
+      if (pred(c)) return c;
+    }
+    return std::nullopt;
+  }
+  /// Cells of a shortest path from the source cell to `c` (both included); empty if not reached.
+  std::vector<CellIndex> cell_path_to(const CellIndex& c) const;
+  /// Waypoints from the source position to the centre of `c`, string-pulled like plan_path() when
+  /// `simplify`; nullopt if not reached. `grid` must be the grid given to compute(), unchanged.
+  std::optional<std::vector<Vec2>> path_to(const OccupancyGrid& grid, const CellIndex& c,
+                                           bool simplify = true) const;
+
+ private:
+  struct OpenNode {
+    double d;
+    std::uint32_t offset;
+  };
+  bool in_window(const CellIndex& c) const;
+  std::size_t local(const CellIndex& c) const;
+
+  bool valid_ = false;
+  bool unknown_ok_ = false;
+  Vec2 source_;
+  CellIndex source_cell_;
+  bool source_snapped_ = false;
+  double resolution_ = 0.0;
+  std::uint64_t grid_revision_ = 0;
+  CellIndex grid_min_;
+  CellIndex grid_max_;
+  // The window with a one-cell border that is never passable, so the search needs no bounds checks.
+  CellIndex win_min_;  ///< cell at local (0, 0), i.e. the border's corner
+  int win_w_ = 0;
+  int win_h_ = 0;
+  std::vector<std::uint8_t> passable_;
+  std::vector<double> dist_;
+  std::vector<std::uint32_t> parent_;
+  /// Buckets per cell of distance (a power of two, so the scaling is exact) and ring size, which
+  /// must exceed (1 + sqrt 2) cells of buckets: a relaxation never lands farther ahead.
+  static constexpr double kBucketsPerCell = 8.0;
+  static constexpr std::size_t kBuckets = 32;
+  std::vector<OpenNode> buckets_[kBuckets];
+  std::vector<CellIndex> reached_;
+};
+
+}  // namespace ssr::mapping

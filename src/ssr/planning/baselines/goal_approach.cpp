@@ -1,0 +1,120 @@
+#include "ssr/planning/baselines/goal_approach.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "ssr/core/error.hpp"
+
+namespace ssr::planning {
+
+bool GoalApproachOptions::is_valid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(success_distance > 0)) return fail("success_distance must be > 0");
+  if (!(stop_margin >= 0 && stop_margin < success_distance)) return fail("stop_margin must be in [0, success_distance)");
+  if (!(confidence_threshold >= 0 && confidence_threshold <= 1)) return fail("confidence_threshold must be in [0, 1]");
+  if (confirmations < 1) return fail("confirmations must be >= 1");
+  if (!(merge_radius > 0)) return fail("merge_radius must be > 0");
+  if (give_up_cycles < 1) return fail("give_up_cycles must be >= 1");
+  if (!(search_distance > 0)) return fail("search_distance must be > 0");
+  return true;
+}
+
+GoalApproachOptions read_goal_approach_options(ConfigReader& reader) {
+  GoalApproachOptions o;
+  reader.get("success_distance", o.success_distance);
+  reader.get("stop_margin", o.stop_margin);
+  reader.get("confidence_threshold", o.confidence_threshold);
+  reader.get("confirmations", o.confirmations);
+  reader.get("merge_radius", o.merge_radius);
+  reader.get("give_up_cycles", o.give_up_cycles);
+  reader.get("search_distance", o.search_distance);
+  std::string error;
+  if (!o.is_valid(&error)) throw Error(reader.source() + ": " + error);
+  return o;
+}
+
+void GoalTracker::reset(const std::string& category) {
+  category_ = category;
+  clusters_.clear();
+}
+
+void GoalTracker::observe(const std::vector<Detection>& detections, int cycle) {
+  for (const auto& d : detections) {
+    if (d.category != category_ || d.confidence < options_.confidence_threshold || !is_finite(d.position)) continue;
+    const Vec2 p = d.position.xy();
+    Cluster* best = nullptr;
+    double best_distance = options_.merge_radius;
+    for (auto& c : clusters_) {
+      const double dist = distance(c.position, p);
+      if (dist <= best_distance) {
+        best_distance = dist;
+        best = &c;
+      }
+    }
+    if (!best) {
+      clusters_.push_back({});
+      best = &clusters_.back();
+    }
+    const double w = d.confidence;
+    best->position = (best->position * best->weight + p * w) / (best->weight + w);
+    best->weight += w;
+    if (best->last_cycle != cycle) {
+      ++best->cycles;
+      best->last_cycle = cycle;
+    }
+  }
+}
+
+std::optional<std::size_t> GoalTracker::confirmed(const Vec2& robot) const {
+  std::optional<std::size_t> best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < clusters_.size(); ++i) {
+    const auto& c = clusters_[i];
+    if (c.abandoned || c.cycles < options_.confirmations) continue;
+    const double d = distance(c.position, robot);
+    if (d < best_distance) {
+      best_distance = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+Approach approach_target(const mapping::OccupancyGrid& grid, const mapping::DistanceField& field, const Vec2& robot,
+                         const Vec2& target, const GoalApproachOptions& options) {
+  Approach a;
+  const double reach = options.success_distance - options.stop_margin;
+  if (distance(robot, target) <= reach) {
+    a.stop = true;
+    return a;
+  }
+  if (!field.valid()) return a;
+  // Cells a little inside `reach`, so the robot's waypoint tolerance cannot leave it outside.
+  const double inner = std::max(0.0, reach - grid.resolution());
+  const auto cell = field.nearest_reached([&](const CellIndex& c) { return distance(grid.to_world(c), target) <= inner; });
+  if (!cell) return a;
+  if (auto path = field.path_to(grid, *cell)) a.path = std::move(*path);
+  return a;
+}
+
+MapSnapshot map_snapshot(const mapping::OccupancyGrid& grid) {
+  MapSnapshot m;
+  m.resolution = grid.resolution();
+  if (grid.max_index().x < grid.min_index().x) return m;
+  m.width = grid.width();
+  m.height = grid.height();
+  m.origin = grid.to_world(grid.min_index()) - Vec2{0.5 * m.resolution, 0.5 * m.resolution};
+  m.cells.resize(static_cast<std::size_t>(m.width) * m.height);
+  for (int y = 0; y < m.height; ++y) {
+    for (int x = 0; x < m.width; ++x) {
+      const CellIndex c{grid.min_index().x + x, grid.min_index().y + y};
+      m.cells[static_cast<std::size_t>(y) * m.width + x] = static_cast<std::uint8_t>(grid.state(c));
+    }
+  }
+  return m;
+}
+
+}  // namespace ssr::planning

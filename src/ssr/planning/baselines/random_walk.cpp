@@ -1,0 +1,134 @@
+#include "ssr/planning/baselines/random_walk.hpp"
+
+#include "ssr/core/error.hpp"
+
+namespace ssr::planning {
+
+bool RandomWalkOptions::is_valid(std::string* error) const {
+  if (!explorer.is_valid(error)) return false;
+  if (!(min_goal_distance >= 0)) {
+    if (error) *error = "min_goal_distance must be >= 0";
+    return false;
+  }
+  if (max_leg_cycles < 1) {
+    if (error) *error = "max_leg_cycles must be >= 1";
+    return false;
+  }
+  return true;
+}
+
+RandomWalkOptions read_random_walk_options(const YAML::Node& config, const std::string& source) {
+  // The explorer keys are shared with `frontier`; min_frontier_size and blacklist_radius are unused.
+  YAML::Node explorer = config && config.IsMap() ? YAML::Clone(config) : YAML::Node(YAML::NodeType::Map);
+  RandomWalkOptions o;
+  if (explorer["min_goal_distance"]) {
+    o.min_goal_distance = explorer["min_goal_distance"].as<double>();
+    explorer.remove("min_goal_distance");
+  }
+  if (explorer["max_leg_cycles"]) {
+    o.max_leg_cycles = explorer["max_leg_cycles"].as<int>();
+    explorer.remove("max_leg_cycles");
+  }
+  o.explorer = read_explorer_options(explorer, source);
+  std::string error;
+  if (!o.is_valid(&error)) throw Error(source + ": " + error);
+  return o;
+}
+
+RandomWalkPolicy::RandomWalkPolicy(RandomWalkOptions options, std::uint64_t seed)
+    : options_(std::move(options)), seed_(seed), rng_(seed), tracker_(options_.explorer.approach) {
+  std::string error;
+  if (!options_.is_valid(&error)) throw Error("random options: " + error);
+  grid_ = std::make_unique<mapping::OccupancyGrid>(options_.explorer.occupancy);
+}
+
+void RandomWalkPolicy::reset(const Goal& goal) {
+  rng_ = Rng(seed_);
+  grid_ = std::make_unique<mapping::OccupancyGrid>(options_.explorer.occupancy);
+  tracker_.reset(goal.category);
+  stuck_.reset();
+  target_.reset();
+  path_.clear();
+  leg_cycles_ = 0;
+  cycle_ = 0;
+  no_path_cycles_ = 0;
+  mode_ = "explore";
+  stats_ = {};
+}
+
+Command RandomWalkPolicy::step(const Observation& obs) {
+  ++stats_.counters["cycles"];
+  const auto& ex = options_.explorer;
+  const Vec2 robot = obs.pose.position();
+  grid_->integrate(obs.lidar_origin, obs.lidar_world);
+  grid_->mark_free_disc(robot, ex.occupancy.robot_radius);
+  tracker_.observe(obs.detections, cycle_++);
+  mapping::DistanceFieldOptions df;
+  df.max_distance = ex.approach.search_distance;
+  field_.compute(*grid_, robot, df);
+  const bool stuck = stuck_.update(robot, ex.stuck_cycles, ex.stuck_distance);
+
+  Command command;
+  if (const auto goal = tracker_.confirmed(robot)) {
+    auto& cluster = tracker_.cluster(*goal);
+    mode_ = "approach";
+    const auto a = approach_target(*grid_, field_, robot, cluster.position, ex.approach);
+    if (a.stop) {
+      mode_ = "done";
+      command.stop = true;
+      command.reason = "goal confirmed and within reach";
+      return command;
+    }
+    no_path_cycles_ = (a.path.empty() || stuck) ? no_path_cycles_ + 1 : 0;
+    if (no_path_cycles_ >= ex.approach.give_up_cycles) {
+      cluster.abandoned = true;
+      no_path_cycles_ = 0;
+      ++stats_.counters["goals_abandoned"];
+    } else if (!a.path.empty()) {
+      path_ = a.path;
+      command.path = a.path;
+      command.reason = "approaching confirmed goal";
+      return command;
+    }
+  }
+
+  mode_ = "explore";
+  ++leg_cycles_;
+  const bool arrived = target_ && distance(grid_->to_world(*target_), robot) <= 2 * grid_->resolution();
+  const bool unreachable = target_ && !field_.distance(*target_);
+  if (!target_ || arrived || unreachable || stuck || leg_cycles_ > options_.max_leg_cycles) {
+    target_.reset();
+    stuck_.reset();
+    leg_cycles_ = 0;
+    std::vector<CellIndex> candidates;
+    for (const auto& c : field_.reached()) {
+      const auto d = field_.distance(c);
+      if (d && *d >= options_.min_goal_distance) candidates.push_back(c);
+    }
+    if (candidates.empty()) candidates = field_.reached();
+    if (!candidates.empty()) target_ = candidates[rng_.below(candidates.size())];
+    ++stats_.counters["legs"];
+  }
+  if (!target_) {
+    command.reason = "no known free space to wander to";
+    return command;  // stand still this cycle; the next scan may open space
+  }
+  if (auto path = field_.path_to(*grid_, *target_)) path_ = std::move(*path);
+  command.path = path_;
+  command.reason = "random waypoint";
+  return command;
+}
+
+PlannerSnapshot RandomWalkPolicy::snapshot() const {
+  PlannerSnapshot s;
+  s.map = map_snapshot(*grid_);
+  s.tour = path_;
+  s.mode = mode_;
+  return s;
+}
+
+std::unique_ptr<Policy> make_random_walk_policy(const PolicyContext& context) {
+  return std::make_unique<RandomWalkPolicy>(read_random_walk_options(context.config, "random config"), context.seed);
+}
+
+}  // namespace ssr::planning

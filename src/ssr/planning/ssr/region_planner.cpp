@@ -1,0 +1,134 @@
+#include "ssr/planning/ssr/region_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ssr::planning::ssr_planner {
+namespace {
+
+// Records a screened sample; the best one becomes the region's anchor.
+void add_screened(RegionRecord& r, const Vec2& p, double score) {
+  const bool best = r.screened_scores.empty() || score > *std::max_element(r.screened_scores.begin(), r.screened_scores.end());
+  r.screened_scores.push_back(score);
+  if (best) r.anchor = p;
+}
+
+}  // namespace
+
+void RegionPlanner::reset() {
+  records_.clear();
+  list_.clear();
+  target_.reset();
+  global_evaluations_ = 0;
+}
+
+const RegionRecord* RegionPlanner::record(const mapping::RegionIndex& r) const {
+  const auto it = records_.find(r);
+  return it == records_.end() ? nullptr : &it->second;
+}
+
+void RegionPlanner::update(const mapping::OccupancyGrid& grid, const mapping::SubregionGrid& regions,
+                           const CameraCoverage* camera, const SemanticIndex& cloud,
+                           const ViewpointEvaluator& evaluator, const ViewpointSet& local, const Box2& horizon,
+                           const Vec2& robot, Rng& rng, std::int64_t cycle) {
+  if (grid.max_index().x < grid.min_index().x) return;  // nothing mapped yet
+  const double res = grid.resolution();
+  const auto lo = regions.region_of(grid.to_world(grid.min_index()) - Vec2{res, res});
+  const auto hi = regions.region_of(grid.to_world(grid.max_index()) + Vec2{res, res});
+
+  // Local regions: this cycle's samples inside them.
+  std::unordered_map<mapping::RegionIndex, RegionRecord, mapping::RegionIndexHash> fresh;
+  std::vector<std::uint8_t> screened(local.sampled.size(), 0);
+  for (const auto i : local.screened) screened[i] = 1;
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      if (horizon.contains(regions.center({x, y}))) fresh[{x, y}].local = true;
+    }
+  }
+  for (std::size_t i = 0; i < local.sampled.size(); ++i) {
+    const auto& v = local.sampled[i];
+    const auto it = fresh.find(regions.region_of(v.position));
+    if (it == fresh.end()) continue;
+    RegionRecord& r = it->second;
+    ++r.samples;
+    r.sample_points.push_back(v.position);
+    if (screened[i]) add_screened(r, v.position, v.score);
+  }
+  for (auto& [index, r] : fresh) {
+    r.sampled_cycle = cycle;
+    records_[index] = std::move(r);
+  }
+
+  // Global regions: refresh the least recently sampled ones.
+  std::vector<std::pair<std::int64_t, mapping::RegionIndex>> stale;
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      const mapping::RegionIndex idx{x, y};
+      if (fresh.count(idx) || regions.state(idx) == mapping::RegionState::kWorthless) continue;
+      const auto it = records_.find(idx);
+      if (it != records_.end()) it->second.local = false;
+      stale.push_back({it == records_.end() ? -1 : it->second.sampled_cycle, idx});
+    }
+  }
+  std::sort(stale.begin(), stale.end(), [](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return a.second.x != b.second.x ? a.second.x < b.second.x : a.second.y < b.second.y;
+  });
+  const std::size_t refresh = std::min<std::size_t>(stale.size(), static_cast<std::size_t>(options_.global_regions_per_cycle));
+  for (std::size_t k = 0; k < refresh; ++k) {
+    const auto idx = stale[k].second;
+    RegionRecord r;
+    r.sampled_cycle = cycle;
+    const Box2 b = regions.bounds(idx);
+    for (const auto& p : sample_traversable(grid, b, options_.global_samples_per_region, rng)) {
+      const Viewpoint v = evaluator.evaluate(grid, camera, cloud, p);
+      ++global_evaluations_;
+      ++r.samples;
+      r.sample_points.push_back(p);
+      if (v.coverage >= options_.min_coverage_cells && v.score >= options_.screening_threshold) add_screened(r, p, v.score);
+    }
+    records_[idx] = std::move(r);
+  }
+
+  // Scores and the to-explore list.
+  std::vector<RegionCandidate> candidates;
+  for (auto& [idx, r] : records_) {
+    r.viewpoint_term = region_viewpoint_term(r.screened_scores, r.samples);
+    if (options_.use_semantics) {
+      r.semantic = region_semantic_score(cloud, regions, idx, r.sample_points, options_.r_xy,
+                                         options_.phase_one_threshold, options_.use_two_phase_search);
+    } else {
+      r.semantic = {};
+    }
+    r.score = region_score(r.viewpoint_term, options_.region_semantic_weight * r.semantic.value);
+    candidates.push_back({idx, r.score, r.viewpoint_term, distance(robot, regions.center(idx)), regions.state(idx)});
+  }
+  list_ = to_explore_list(std::move(candidates), options_.activation_threshold, regions);
+}
+
+bool RegionPlanner::reachable_anchor(const mapping::RegionIndex& r, const mapping::DistanceField& field,
+                                     const mapping::OccupancyGrid& grid) const {
+  const RegionRecord* rec = record(r);
+  if (!rec || !rec->anchor) return false;
+  return field.distance(grid.to_index(*rec->anchor)).has_value();
+}
+
+std::optional<mapping::RegionIndex> RegionPlanner::choose_target(const mapping::DistanceField& field,
+                                                                 const mapping::OccupancyGrid& grid) {
+  const RegionCandidate* best = nullptr;
+  const RegionCandidate* previous = nullptr;
+  for (const auto& c : list_) {
+    if (!reachable_anchor(c.index, field, grid)) continue;
+    if (!best) best = &c;
+    if (target_ && c.index == *target_) previous = &c;
+  }
+  if (!best) {
+    target_.reset();
+    return std::nullopt;
+  }
+  if (previous && previous->score * (1.0 + options_.region_switch_margin) >= best->score) return target_;
+  target_ = best->index;
+  return target_;
+}
+
+}  // namespace ssr::planning::ssr_planner

@@ -1,0 +1,67 @@
+#pragma once
+// Step (4) of a cycle: score every known sub-region, keep the to-explore list and choose the
+// region that steers the robot (TARE's global layer, with the paper's semantic region score).
+//
+// A region whose centre lies in the local horizon takes its viewpoint term from this cycle's local
+// samples inside it; every other region is re-sampled sparsely (global_samples_per_region) in a
+// round robin of global_regions_per_cycle regions per cycle, and keeps its last viewpoint term in
+// between. Semantic scores are recomputed for every region each cycle (the cloud changes).
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "ssr/core/random.hpp"
+#include "ssr/mapping/distance_field.hpp"
+#include "ssr/mapping/subregion_grid.hpp"
+#include "ssr/planning/ssr/regions.hpp"
+#include "ssr/planning/ssr/ssr_options.hpp"
+#include "ssr/planning/ssr/viewpoints.hpp"
+
+namespace ssr::planning::ssr_planner {
+
+struct RegionRecord {
+  int samples = 0;                      ///< viewpoints drawn in the region when last sampled
+  std::vector<Vec2> sample_points;      ///< their positions (for the phase-two semantic search)
+  std::vector<double> screened_scores;  ///< S_viewpoint of those that passed stage 1
+  std::optional<Vec2> anchor;           ///< best screened sample: where to go to explore the region
+  double viewpoint_term = 0;
+  RegionSemantic semantic;
+  double score = 0;                     ///< S̄_C
+  std::int64_t sampled_cycle = -1;
+  bool local = false;                   ///< sampled by the local horizon this cycle
+};
+
+class RegionPlanner {
+ public:
+  explicit RegionPlanner(const SsrOptions& options) : options_(options) {}
+  void reset();
+
+  void update(const mapping::OccupancyGrid& grid, const mapping::SubregionGrid& regions, const CameraCoverage* camera,
+              const SemanticIndex& cloud, const ViewpointEvaluator& evaluator, const ViewpointSet& local,
+              const Box2& horizon, const Vec2& robot, Rng& rng, std::int64_t cycle);
+
+  /// The best region of the to-explore list with an anchor the robot can reach (`field` from the
+  /// robot), keeping the previous target unless another scores region_switch_margin more.
+  std::optional<mapping::RegionIndex> choose_target(const mapping::DistanceField& field,
+                                                    const mapping::OccupancyGrid& grid);
+
+  const std::vector<RegionCandidate>& to_explore() const { return list_; }
+  const RegionRecord* record(const mapping::RegionIndex& r) const;
+  const std::unordered_map<mapping::RegionIndex, RegionRecord, mapping::RegionIndexHash>& records() const {
+    return records_;
+  }
+  std::int64_t global_evaluations() const { return global_evaluations_; }
+
+ private:
+  bool reachable_anchor(const mapping::RegionIndex& r, const mapping::DistanceField& field,
+                        const mapping::OccupancyGrid& grid) const;
+
+  SsrOptions options_;
+  std::unordered_map<mapping::RegionIndex, RegionRecord, mapping::RegionIndexHash> records_;
+  std::vector<RegionCandidate> list_;
+  std::optional<mapping::RegionIndex> target_;
+  std::int64_t global_evaluations_ = 0;
+};
+
+}  // namespace ssr::planning::ssr_planner

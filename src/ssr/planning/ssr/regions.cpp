@@ -1,0 +1,77 @@
+#include "ssr/planning/ssr/regions.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ssr::planning::ssr_planner {
+
+double gaussian_weight(double squared_distance, double r_xy) {
+  const double sigma2 = r_xy * r_xy / 2.0;
+  return std::exp(-squared_distance / sigma2);
+}
+
+double viewpoint_semantic_score(const SemanticIndex& cloud, const Vec2& v, double r_xy) {
+  double weighted = 0, weights = 0;
+  cloud.for_each_within(v, r_xy, [&](std::size_t, const SemanticPoint& p, double d2) {
+    const double w = gaussian_weight(d2, r_xy);
+    weighted += w * p.relevance;
+    weights += w;
+  });
+  return weights > 0 ? weighted / weights : 0.0;
+}
+
+std::optional<double> phase_one_search(const SemanticIndex& cloud, const Vec2& center, double radius,
+                                       double threshold) {
+  const double r2 = radius * radius;
+  for (const auto& p : cloud.points()) {  // descending strength
+    if ((p.position - center).squared_norm() > r2) continue;
+    if (p.relevance > threshold) return p.relevance;
+    return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+RegionSemantic region_semantic_score(const SemanticIndex& cloud, const mapping::SubregionGrid& grid,
+                                     const mapping::RegionIndex& region, const std::vector<Vec2>& viewpoints,
+                                     double r_xy, double phase_one_threshold, bool use_phase_one) {
+  const Vec2 c = grid.center(region);
+  if (use_phase_one) {
+    if (const auto strong = phase_one_search(cloud, c, grid.circumradius(), phase_one_threshold)) {
+      return {*strong, 1};
+    }
+  }
+  if (viewpoints.empty()) return {viewpoint_semantic_score(cloud, c, r_xy), 2};
+  double sum = 0;
+  for (const auto& v : viewpoints) sum += viewpoint_semantic_score(cloud, v, r_xy);
+  return {sum / static_cast<double>(viewpoints.size()), 2};
+}
+
+double region_viewpoint_term(const std::vector<double>& screened_scores, int samples_drawn) {
+  if (samples_drawn <= 0) return 0.0;
+  double sum = 0;
+  for (double s : screened_scores) sum += s;
+  return sum / samples_drawn;
+}
+
+std::vector<RegionCandidate> to_explore_list(std::vector<RegionCandidate> candidates, double activation_threshold,
+                                             const mapping::SubregionGrid& grid) {
+  std::vector<RegionCandidate> out;
+  for (auto& c : candidates) {
+    const auto state = grid.state(c.index);
+    c.state = state;
+    if (state == mapping::RegionState::kWorthless) continue;
+    if (!(c.score > activation_threshold)) continue;
+    const auto* region = grid.find(c.index);
+    const bool entered = region && region->visits > 0;
+    if (c.viewpoint_term <= 0.0 && entered) continue;  // visited, nothing left to see from inside
+    out.push_back(c);
+  }
+  std::sort(out.begin(), out.end(), [](const RegionCandidate& a, const RegionCandidate& b) {
+    if (a.score != b.score) return a.score > b.score;
+    if (a.distance != b.distance) return a.distance < b.distance;
+    return a.index.x != b.index.x ? a.index.x < b.index.x : a.index.y < b.index.y;
+  });
+  return out;
+}
+
+}  // namespace ssr::planning::ssr_planner

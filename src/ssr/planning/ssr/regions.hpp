@@ -1,0 +1,59 @@
+#pragma once
+// Region level of the hierarchical evaluation (paper §III-C): the Gaussian-weighted semantic
+// score of a viewpoint, the two-phase region search, the region score S̄_C, activation and the
+// greedy visiting order. Pure functions over plain data, so each formula is unit-tested.
+#include <optional>
+#include <vector>
+
+#include "ssr/core/geometry.hpp"
+#include "ssr/mapping/subregion_grid.hpp"
+#include "ssr/planning/ssr/semantic_index.hpp"
+
+namespace ssr::planning::ssr_planner {
+
+/// ω = exp(-d² / σ²) with σ = (√2/2)·r_xy, i.e. σ² = r_xy² / 2.
+double gaussian_weight(double squared_distance, double r_xy);
+
+/// S̄_v = Σ ω_i I(p_i) / Σ ω_i over the points within r_xy of v (2D); 0 when there are none.
+double viewpoint_semantic_score(const SemanticIndex& cloud, const Vec2& v, double r_xy);
+
+/// Phase one: scans the points in descending strength and returns the strength of the first one
+/// inside the circle (center, radius) if it exceeds `threshold`; nullopt otherwise (the strongest
+/// point inside is then not strong enough, so no later one is).
+std::optional<double> phase_one_search(const SemanticIndex& cloud, const Vec2& center, double radius,
+                                       double threshold);
+
+struct RegionSemantic {
+  double value = 0;
+  int phase = 0;  ///< 1 = decided by phase one, 2 = Gaussian search, 0 = semantics off
+};
+
+/// Region-level S̄_v: phase one over the region's circumcircle (if enabled), else the mean of
+/// S̄_v over `viewpoints` (the region's sampled viewpoints; its centre when there are none).
+RegionSemantic region_semantic_score(const SemanticIndex& cloud, const mapping::SubregionGrid& grid,
+                                     const mapping::RegionIndex& region, const std::vector<Vec2>& viewpoints,
+                                     double r_xy, double phase_one_threshold, bool use_phase_one);
+
+/// Σ_{v in C} S_viewpoint(v) as we read it: the sum over the region's screened samples divided by
+/// the number of samples drawn there (so regions sampled densely by the local horizon and sparsely
+/// by the global pass compare fairly). 0 when nothing was sampled.
+double region_viewpoint_term(const std::vector<double>& screened_scores, int samples_drawn);
+
+/// S̄_C = viewpoint term + region semantic score.
+inline double region_score(double viewpoint_term, double semantic) { return viewpoint_term + semantic; }
+
+struct RegionCandidate {
+  mapping::RegionIndex index;
+  double score = 0;            ///< S̄_C
+  double viewpoint_term = 0;
+  double distance = 0;         ///< robot to region centre, tie-break only
+  mapping::RegionState state = mapping::RegionState::kInactive;
+};
+
+/// The to-explore list: regions with S̄_C > threshold that are not worthless and still promise
+/// something (a positive viewpoint term, or never entered yet), greedy by descending S̄_C
+/// (ties: nearer first, then by index).
+std::vector<RegionCandidate> to_explore_list(std::vector<RegionCandidate> candidates, double activation_threshold,
+                                             const mapping::SubregionGrid& grid);
+
+}  // namespace ssr::planning::ssr_planner

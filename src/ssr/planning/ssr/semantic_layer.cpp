@@ -1,0 +1,65 @@
+#include "ssr/planning/ssr/semantic_layer.hpp"
+
+#include "ssr/core/error.hpp"
+#include "ssr/reasoning/reasoner.hpp"
+
+namespace ssr::planning::ssr_planner {
+
+SemanticLayer::SemanticLayer(bool enabled, mapping::SemanticBufferOptions buffer_options, double alpha,
+                             std::shared_ptr<reasoning::Reasoner> reasoner)
+    : enabled_(enabled), alpha_(alpha), reasoner_(std::move(reasoner)), buffer_(buffer_options) {
+  if (enabled_ && !reasoner_) throw Error("SemanticLayer: semantics enabled but no reasoner given");
+}
+
+void SemanticLayer::reset(const std::string& target) {
+  target_ = target;
+  buffer_.reset();
+  relevance_.clear();
+  memory_.clear();
+  cloud_ = mapping::SemanticCloud();
+  index_ = SemanticIndex();
+}
+
+void SemanticLayer::update(double time, const std::vector<Detection>& detections) {
+  if (!enabled_) return;
+  const mapping::BufferUpdate u = buffer_.update(time, detections);
+  // Relevance of labels never seen in this episode, in one batch.
+  std::vector<std::string> fresh;
+  for (const auto& label : u.new_labels) {
+    if (!relevance_.count(label)) fresh.push_back(label);
+  }
+  stats_.cache_hits += static_cast<std::int64_t>(u.accepted) - static_cast<std::int64_t>(fresh.size());
+  if (!fresh.empty()) {
+    const auto scored = reasoner_->relevance(target_, fresh);
+    ++stats_.reasoning_calls;
+    stats_.labels_scored += static_cast<std::int64_t>(fresh.size());
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      std::optional<double> s = i < scored.size() ? scored[i].score : std::nullopt;
+      if (!s) ++stats_.meaningless;
+      relevance_[fresh[i]] = s;
+    }
+  }
+  bool changed = !fresh.empty();
+  for (const auto& cell : u.changed_cells) {
+    const auto best = buffer_.best(cell);
+    if (!best) continue;
+    auto& slot = memory_[CellKey{cell.x, cell.y}];
+    if (slot.detection.category.empty() || best->detection.confidence > slot.detection.confidence) {
+      slot = *best;
+      changed = true;
+    }
+  }
+  if (!changed) return;
+  std::vector<mapping::BufferedDetection> all;
+  all.reserve(memory_.size());
+  for (const auto& [key, d] : memory_) all.push_back(d);
+  mapping::SemanticCloudOptions options;
+  options.alpha = alpha_;
+  cloud_ = mapping::SemanticCloud(all, relevance_, options);
+  std::vector<SemanticPoint> pts;
+  pts.reserve(cloud_.size());
+  for (const auto& p : cloud_.points()) pts.push_back({p.position.xy(), p.strength, p.label});
+  index_ = SemanticIndex(std::move(pts));
+}
+
+}  // namespace ssr::planning::ssr_planner

@@ -1,0 +1,381 @@
+#include "ssr/planning/ssr/ssr_policy.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "ssr/core/error.hpp"
+#include "ssr/planning/ssr/path_costs.hpp"
+#include "ssr/reasoning/reasoner.hpp"
+
+namespace ssr::planning::ssr_planner {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+ViewpointParams viewpoint_params(const SsrOptions& o) {
+  ViewpointParams p;
+  p.lambda1 = o.lambda1;
+  p.lambda2 = o.use_semantics ? o.lambda2 : 0.0;
+  p.sensor_range = o.sensor_range;
+  p.rays = o.coverage_rays;
+  p.unknown_depth = o.unknown_depth;
+  p.semantic_radius = o.semantic_radius;
+  p.effective_relevance = o.effective_relevance;
+  p.semantic_saturation = o.semantic_saturation;
+  p.min_coverage_cells = o.min_coverage_cells;
+  p.screening_threshold = o.screening_threshold;
+  p.min_marginal_score = o.min_marginal_score;
+  p.max_final = o.max_final_viewpoints;
+  return p;
+}
+
+mapping::CoverageMemoryOptions memory_options(const SsrOptions& o) {
+  mapping::CoverageMemoryOptions m;
+  m.fov_radius = o.fov_radius;
+  m.fov_angle = o.fov_angle();
+  m.tau = o.coverage_tau;
+  m.heading_min_displacement = o.heading_min_displacement;
+  m.enabled = o.use_coverage_memory;
+  return m;
+}
+
+SsrOptions validated(SsrOptions o) {
+  std::string error;
+  if (!o.is_valid(&error)) throw Error("ssr planner options: " + error);
+  return o;
+}
+
+std::string fmt_point(const Vec2& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", p.x, p.y);
+  return buf;
+}
+
+// Rays across the camera FOV for the coverage layer: as dense as the S_cov rays.
+int camera_rays(const SsrOptions& o) {
+  return std::max(2, static_cast<int>(o.coverage_rays * o.fov_angle() / (2 * M_PI)) + 1);
+}
+
+}  // namespace
+
+SsrPolicy::SsrPolicy(SsrOptions options, std::shared_ptr<reasoning::Reasoner> reasoner, std::uint64_t seed)
+    : options_(validated(std::move(options))),
+      seed_(seed),
+      rng_(seed),
+      grid_(std::make_unique<mapping::OccupancyGrid>(options_.occupancy)),
+      camera_(options_.sensor_range, options_.fov_angle(), camera_rays(options_)),
+      subregions_(options_.subregion_size, options_.coverage_cells),
+      coverage_(memory_options(options_)),
+      semantic_(options_.use_semantics, options_.semantic_buffer, options_.semantic_alpha, std::move(reasoner)),
+      goals_({options_.confirm_confidence, options_.confirm_sightings, options_.confirm_cluster_radius}),
+      evaluator_(viewpoint_params(options_), options_.occupancy.resolution),
+      region_planner_(options_),
+      tsp_(make_tsp_solver()) {}
+
+void SsrPolicy::reset(const Goal& goal) {
+  goal_ = goal;
+  rng_ = Rng(seed_);
+  grid_ = std::make_unique<mapping::OccupancyGrid>(options_.occupancy);
+  camera_.reset();
+  subregions_.clear();
+  coverage_.reset();
+  semantic_.reset(goal.category);
+  goals_.reset(goal.category);
+  region_planner_.reset();
+  viewpoints_ = {};
+  tour_.clear();
+  path_.clear();
+  path_goal_.reset();
+  last_plan_time_.reset();
+  visited_goals_.clear();
+  cycles_without_progress_ = 0;
+  approach_failures_ = 0;
+  recent_.clear();
+  reason_.clear();
+  mode_ = "explore";
+  stats_ = {};
+}
+
+void SsrPolicy::add_ms(const char* stage, SteadyClock::time_point since) {
+  stats_.stage_ms[stage] += std::chrono::duration<double, std::milli>(SteadyClock::now() - since).count();
+}
+
+bool SsrPolicy::blocked(const Vec2& p) const {
+  for (const auto& v : visited_goals_) {
+    if (distance(p, v) <= options_.viewpoint_reached) return true;
+  }
+  return false;
+}
+
+Command SsrPolicy::step(const Observation& obs) {
+  ++stats_.counters["cycles"];
+  const Vec2 robot = obs.pose.position();
+  auto t = SteadyClock::now();
+  grid_->integrate(obs.lidar_origin, obs.lidar_world);
+  grid_->mark_free_disc(robot, options_.occupancy.robot_radius);
+  camera_.update(*grid_, obs.pose);
+  add_ms("mapping", t);
+
+  t = SteadyClock::now();
+  semantic_.update(obs.time, obs.detections);
+  goals_.update(obs.detections);
+  add_ms("reasoning", t);
+  const auto& sem = semantic_.stats();
+  stats_.counters["reasoning_calls"] = sem.reasoning_calls;
+  stats_.counters["labels_scored"] = sem.labels_scored;
+  stats_.counters["cache_hits"] = sem.cache_hits;
+
+  t = SteadyClock::now();
+  const auto event = coverage_.update(subregions_, obs.pose);
+  if (event.left_became_worthless) ++stats_.counters["regions_worthless"];
+  add_ms("regions", t);
+
+  if (const auto target = goals_.confirmed()) {
+    const double d = distance(robot, target->position.xy());
+    if (d <= options_.stop_distance) {
+      mode_ = "done";
+      path_.clear();
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "goal reached: %s confirmed (%d sightings), %.2f m away", goal_.category.c_str(),
+                    target->sightings, d);
+      return {{}, true, buf};
+    }
+  }
+  track_progress(robot);
+  detect_stuck(robot);
+  const bool due = !last_plan_time_ || obs.time - *last_plan_time_ >= options_.replan_period_s - 1e-9;
+  prune_path(robot);
+  if (!due && !path_.empty()) return {path_, false, reason_};
+  return plan(obs);
+}
+
+void SsrPolicy::prune_path(const Vec2& robot) {
+  while (path_.size() > 1 && distance(robot, path_.front()) <= options_.waypoint_reached) path_.erase(path_.begin());
+  if (path_.size() == 1 && distance(robot, path_.front()) <= options_.viewpoint_reached) {
+    if (path_goal_) visited_goals_.push_back(*path_goal_);
+    path_.clear();
+    path_goal_.reset();
+  }
+}
+
+void SsrPolicy::track_progress(const Vec2& robot) {
+  if (!path_goal_) return;
+  const double d = distance(robot, *path_goal_);
+  if (d < best_goal_distance_ - options_.waypoint_reached / 2) {
+    best_goal_distance_ = d;
+    cycles_without_progress_ = 0;
+    return;
+  }
+  if (++cycles_without_progress_ >= options_.stuck_cycles) {
+    visited_goals_.push_back(*path_goal_);  // give it up: the map says reachable, the robot disagrees
+    ++stats_.counters["goals_given_up"];
+    path_.clear();
+    path_goal_.reset();
+    cycles_without_progress_ = 0;
+  }
+}
+
+// The robot has not moved for stuck_cycles cycles although it had a path: something the map does
+// not show (a chair leg below the lidar's band, a glass pane) blocks it. Give up the goal and put a
+// small virtual obstacle where the path leaves the robot, so the next plan goes around it.
+void SsrPolicy::detect_stuck(const Vec2& robot) {
+  recent_.push_back(robot);
+  if (static_cast<int>(recent_.size()) > options_.stuck_cycles) recent_.erase(recent_.begin());
+  if (static_cast<int>(recent_.size()) < options_.stuck_cycles || path_.empty()) return;
+  for (const auto& p : recent_) {
+    if (distance(p, recent_.front()) > options_.waypoint_reached) return;
+  }
+  ++stats_.counters["stuck_events"];
+  const double res = grid_->resolution();
+  Vec2 dir{0, 0};
+  for (const auto& w : path_) {
+    if (distance(w, robot) > res) {
+      dir = (w - robot) / distance(w, robot);
+      break;
+    }
+  }
+  if (dir.norm() > 0) {
+    const Vec2 centre = robot + dir * (options_.occupancy.robot_radius + 1.5 * res);
+    const CellIndex c = grid_->to_index(centre);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const CellIndex v{c.x + dx, c.y + dy};
+        if (distance(grid_->to_world(v), robot) > options_.occupancy.robot_radius + res / 2) {
+          grid_->set_cell(v, mapping::CellState::kOccupied);
+        }
+      }
+    }
+  }
+  if (path_goal_) visited_goals_.push_back(*path_goal_);
+  path_.clear();
+  path_goal_.reset();
+  recent_.clear();
+}
+
+Command SsrPolicy::follow(std::vector<Vec2> path, const Vec2& goal, std::string reason, std::string mode) {
+  if (!path_goal_ || distance(*path_goal_, goal) > options_.waypoint_reached) {
+    best_goal_distance_ = path.empty() ? 0.0 : distance(path.front(), goal);
+    cycles_without_progress_ = 0;
+  }
+  path_ = std::move(path);
+  path_goal_ = goal;
+  reason_ = std::move(reason);
+  mode_ = std::move(mode);
+  return {path_, false, reason_};
+}
+
+std::optional<Command> SsrPolicy::approach(const Vec2& robot) {
+  const auto index = goals_.confirmed_index();
+  if (!index) return std::nullopt;
+  const auto target = goals_.objects()[*index];
+  const Vec2 goal = target.position.xy();
+  const double inner = std::max(0.0, options_.approach_distance - grid_->resolution());
+  const auto cell = field_.valid() ? field_.nearest_reached([&](const CellIndex& c) {
+    return distance(grid_->to_world(c), goal) <= inner;
+  }) : std::nullopt;
+  if (cell) {
+    if (auto path = field_.path_to(*grid_, *cell)) {
+      approach_failures_ = 0;
+      ++stats_.counters["approach_plans"];
+      return follow(std::move(*path), grid_->to_world(*cell),
+                    "approach: " + goal_.category + " confirmed at " + fmt_point(goal), "approach");
+    }
+  }
+  if (++approach_failures_ >= options_.approach_give_up_cycles) {
+    goals_.abandon(*index);
+    approach_failures_ = 0;
+    ++stats_.counters["targets_abandoned"];
+  }
+  (void)robot;
+  return std::nullopt;
+}
+
+Command SsrPolicy::plan(const Observation& obs) {
+  ++stats_.counters["replans"];
+  last_plan_time_ = obs.time;
+  const Vec2 robot = obs.pose.position();
+  auto t = SteadyClock::now();
+  mapping::DistanceFieldOptions df;
+  df.max_distance = options_.global_max_distance;
+  field_.compute(*grid_, robot, df);
+  add_ms("distance_field", t);
+
+  if (auto a = approach(robot)) return *a;
+
+  // (2) viewpoints in the local horizon.
+  t = SteadyClock::now();
+  const double half = options_.local_horizon_size / 2;
+  const Box2 horizon{robot - Vec2{half, half}, robot + Vec2{half, half}};
+  viewpoints_ = {};
+  for (const auto& p : sample_traversable(*grid_, horizon, options_.viewpoint_samples, rng_)) {
+    viewpoints_.sampled.push_back(evaluator_.evaluate(*grid_, &camera_, semantic_.index(), p));
+  }
+  stats_.counters["viewpoints_evaluated"] += static_cast<std::int64_t>(viewpoints_.sampled.size());
+  evaluator_.screen(viewpoints_);
+  std::vector<Vec2> stops;
+  for (const auto i : viewpoints_.final) {
+    const Vec2 p = viewpoints_.sampled[i].position;
+    if (options_.use_coverage_memory && subregions_.state(subregions_.region_of(p)) == mapping::RegionState::kWorthless) continue;
+    if (distance(p, robot) <= options_.viewpoint_reached || blocked(p) || !field_.distance_to(p)) continue;
+    stops.push_back(p);
+  }
+  add_ms("viewpoints", t);
+
+  // (4) regions and the target region.
+  t = SteadyClock::now();
+  region_planner_.update(*grid_, subregions_, &camera_, semantic_.index(), evaluator_, viewpoints_, horizon, robot,
+                         rng_, stats_.counters["replans"]);
+  stats_.counters["global_evaluations"] = region_planner_.global_evaluations();
+  auto target = region_planner_.choose_target(field_, *grid_);
+  std::optional<Vec2> anchor;
+  if (target) {
+    anchor = region_planner_.record(*target)->anchor;
+    if (anchor && blocked(*anchor)) anchor.reset();
+  }
+  const bool elsewhere = target && !(*target == subregions_.region_of(robot));
+  add_ms("regions", t);
+
+  // (3)+(6) local tour through the final viewpoints, ending toward the target region.
+  tour_.clear();
+  if (!stops.empty()) {
+    t = SteadyClock::now();
+    std::vector<Vec2> nodes{robot};
+    nodes.insert(nodes.end(), stops.begin(), stops.end());
+    std::optional<std::size_t> end;
+    if (elsewhere && anchor && distance(*anchor, robot) > options_.viewpoint_reached) {
+      nodes.push_back(*anchor);
+      end = nodes.size() - 1;
+    }
+    PathCostStats cost_stats;
+    const auto matrix = path_cost_matrix(*grid_, nodes, field_, options_.local_horizon_size, scratch_field_, &cost_stats);
+    stats_.counters["tsp_distance_fields"] += cost_stats.distance_fields;
+    const auto tour = tsp_->solve(matrix, {options_.tsp_time_budget_ms, options_.tsp_max_iterations}, end);
+    stats_.counters["tsp_iterations"] += tour.iterations;
+    for (const auto k : tour.order) tour_.push_back(nodes[k]);
+    add_ms("tsp", t);
+    const Vec2 next = tour_.size() > 1 ? tour_[1] : stops.front();
+    if (auto path = field_.path_to(*grid_, grid_->to_index(next))) {
+      std::string why = "local tour: " + std::to_string(stops.size()) + " viewpoints, next " + fmt_point(next);
+      if (elsewhere && anchor) why += ", toward region " + fmt_point(subregions_.center(*target));
+      return follow(std::move(*path), next, why, "explore");
+    }
+  }
+  // No useful local viewpoint: travel to the target region (TARE's global path).
+  if (anchor) {
+    if (auto path = field_.path_to(*grid_, grid_->to_index(*anchor))) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "global: to region %s (score %.2f)", fmt_point(subregions_.center(*target)).c_str(),
+                    region_planner_.record(*target)->score);
+      ++stats_.counters["global_moves"];
+      return follow(std::move(*path), *anchor, buf, "explore");
+    }
+  }
+  // Before giving up: look again at a target sighting that was never confirmed. Reaching it without
+  // confirmation abandons it (a false detection).
+  if (const auto cand = goals_.candidate_index()) {
+    const Vec2 goal = goals_.objects()[*cand].position.xy();
+    const double inner = std::max(0.0, options_.approach_distance - grid_->resolution());
+    const auto cell = field_.valid() ? field_.nearest_reached([&](const CellIndex& c) {
+      return distance(grid_->to_world(c), goal) <= inner;
+    }) : std::nullopt;
+    auto path = cell && distance(robot, goal) > options_.approach_distance ? field_.path_to(*grid_, *cell) : std::nullopt;
+    if (path) {
+      ++stats_.counters["verify_plans"];
+      return follow(std::move(*path), grid_->to_world(*cell),
+                    "verify: " + goal_.category + " sighted " + std::to_string(goals_.objects()[*cand].sightings) +
+                        "x at " + fmt_point(goal), "approach");
+    }
+    goals_.abandon(*cand);
+    ++stats_.counters["candidates_rejected"];
+  }
+  // Fallback: the nearest reachable frontier (the sampled sets can miss a narrow opening).
+  const auto frontier = field_.valid() ? field_.nearest_reached([&](const CellIndex& c) {
+    return grid_->is_frontier(c) && !blocked(grid_->to_world(c)) && distance(grid_->to_world(c), robot) > options_.viewpoint_reached;
+  }) : std::nullopt;
+  if (frontier) {
+    if (auto path = field_.path_to(*grid_, *frontier)) {
+      ++stats_.counters["frontier_fallbacks"];
+      return follow(std::move(*path), grid_->to_world(*frontier), "fallback: nearest frontier " +
+                    fmt_point(grid_->to_world(*frontier)), "explore");
+    }
+  }
+  mode_ = "done";
+  path_.clear();
+  path_goal_.reset();
+  reason_ = "exploration complete: no frontier or active region left";
+  return {{}, true, reason_};
+}
+
+std::unique_ptr<Policy> make_ssr_policy(const PolicyContext& context) {
+  auto options = SsrOptions::from_yaml(context.config, "ssr planner config");
+  auto reasoner = context.reasoner;
+  if (options.use_semantics && !reasoner) reasoner = reasoning::make_reasoner();
+  return std::make_unique<SsrPolicy>(std::move(options), std::move(reasoner), context.seed);
+}
+
+std::unique_ptr<Policy> make_tare_policy(const PolicyContext& context) {
+  auto options = SsrOptions::from_yaml(context.config, "tare planner config").without_semantics();
+  return std::make_unique<SsrPolicy>(std::move(options), nullptr, context.seed);
+}
+
+}  // namespace ssr::planning::ssr_planner

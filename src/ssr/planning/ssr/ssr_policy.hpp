@@ -1,0 +1,100 @@
+#pragma once
+// The SSR-ZSON planner (paper §III) as a planning::Policy, registered as `ssr`; with semantics off
+// it is the geometric TARE-style baseline `tare`. One control cycle:
+//   every step:  occupancy + camera coverage from the lidar/pose, detections -> buffer -> relevance
+//                of new labels -> semantic cloud, goal sightings, coverage memory (§III-D);
+//                stop when a confirmed target is within stop_distance.
+//   each replan (at most every replan_period_s of observation time, or when the path ran out):
+//                approach a confirmed target; else viewpoints in the local horizon (§III-C) ->
+//                two-stage screening -> regions scored, to-explore list, target region ->
+//                TSP tour from the robot through the final viewpoints, ending at the target
+//                region's anchor when that region is elsewhere -> path to the first tour stop;
+//                no viewpoint: path to the target region; nothing: nearest reachable frontier;
+//                nothing at all: stop ("exploration complete").
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ssr/core/random.hpp"
+#include "ssr/mapping/coverage_memory.hpp"
+#include "ssr/mapping/distance_field.hpp"
+#include "ssr/mapping/occupancy_grid.hpp"
+#include "ssr/mapping/subregion_grid.hpp"
+#include "ssr/planning/policy.hpp"
+#include "ssr/planning/ssr/camera_coverage.hpp"
+#include "ssr/planning/ssr/goal_tracker.hpp"
+#include "ssr/planning/ssr/region_planner.hpp"
+#include "ssr/planning/ssr/semantic_layer.hpp"
+#include "ssr/planning/ssr/ssr_options.hpp"
+#include "ssr/planning/ssr/tsp.hpp"
+#include "ssr/planning/ssr/viewpoints.hpp"
+
+namespace ssr::planning::ssr_planner {
+
+class SsrPolicy final : public Policy {
+ public:
+  /// Throws ssr::Error on invalid options, or when semantics are on and `reasoner` is null.
+  SsrPolicy(SsrOptions options, std::shared_ptr<reasoning::Reasoner> reasoner, std::uint64_t seed);
+
+  void reset(const Goal& goal) override;
+  Command step(const Observation& obs) override;
+  PlannerStats stats() const override { return stats_; }
+  PlannerSnapshot snapshot() const override;
+
+  const SsrOptions& options() const { return options_; }
+  const mapping::OccupancyGrid& grid() const { return *grid_; }
+  const mapping::SubregionGrid& subregions() const { return subregions_; }
+  const ViewpointSet& viewpoints() const { return viewpoints_; }
+  const RegionPlanner& regions() const { return region_planner_; }
+  const std::string& mode() const { return mode_; }
+
+ private:
+  Command plan(const Observation& obs);
+  std::optional<Command> approach(const Vec2& robot);
+  bool blocked(const Vec2& p) const;
+  void prune_path(const Vec2& robot);
+  void track_progress(const Vec2& robot);
+  void detect_stuck(const Vec2& robot);
+  Command follow(std::vector<Vec2> path, const Vec2& goal, std::string reason, std::string mode);
+  void add_ms(const char* stage, std::chrono::steady_clock::time_point since);
+
+  SsrOptions options_;
+  std::uint64_t seed_;
+  Rng rng_;
+  std::unique_ptr<mapping::OccupancyGrid> grid_;
+  CameraCoverage camera_;
+  mapping::SubregionGrid subregions_;
+  mapping::CoverageMemory coverage_;
+  SemanticLayer semantic_;
+  GoalTracker goals_;
+  ViewpointEvaluator evaluator_;
+  RegionPlanner region_planner_;
+  std::unique_ptr<TspSolver> tsp_;
+  mapping::DistanceField field_;
+  mapping::DistanceField scratch_field_;
+
+  Goal goal_;
+  ViewpointSet viewpoints_;
+  std::vector<Vec2> tour_;
+  std::vector<Vec2> path_;
+  std::optional<Vec2> path_goal_;
+  std::optional<double> last_plan_time_;
+  std::vector<Vec2> visited_goals_;   ///< goals reached or given up: not chosen again
+  double best_goal_distance_ = 0;     ///< closest the robot got to path_goal_
+  int cycles_without_progress_ = 0;
+  int approach_failures_ = 0;
+  std::vector<Vec2> recent_;          ///< robot positions of the last stuck_cycles cycles
+  std::string reason_;
+  std::string mode_ = "explore";
+  PlannerStats stats_;
+};
+
+/// Factories for the registry: `ssr` and `tare` (= ssr with semantics off). A null config gives
+/// the defaults; a null reasoner makes the default `kb` one (ssr only).
+std::unique_ptr<Policy> make_ssr_policy(const PolicyContext& context);
+std::unique_ptr<Policy> make_tare_policy(const PolicyContext& context);
+
+}  // namespace ssr::planning::ssr_planner

@@ -1,0 +1,224 @@
+#include "ssr/planning/ssr/viewpoints.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ssr/core/error.hpp"
+#include "ssr/mapping/grid_raytrace.hpp"
+
+namespace ssr::planning::ssr_planner {
+namespace {
+
+// Casts the S_cov rays from v. state(c) gives the occupancy state, covered(c) whether the camera
+// has already looked at a known cell. Counted ("unobserved"): unknown cells up to unknown_depth
+// into unknown space, and known cells the camera has not covered (a ray stops after an occupied
+// cell). Calls emit(c) for every counted cell (a cell may be emitted by several rays).
+template <typename StateFn, typename CoveredFn, typename EmitFn>
+void cast_coverage_rays(const Vec2& v, const ViewpointParams& p, double resolution, StateFn&& state,
+                        CoveredFn&& covered, EmitFn&& emit) {
+  for (int k = 0; k < p.rays; ++k) {
+    const double a = 2.0 * M_PI * k / p.rays;
+    const Vec2 end = v + Vec2{std::cos(a), std::sin(a)} * p.sensor_range;
+    double unknown_start = -1.0;  // metres along the ray where unknown space began
+    mapping::trace_segment(v, end, resolution, [&](const CellIndex& c, double t_enter, double) {
+      const mapping::CellState s = state(c);
+      if (s == mapping::CellState::kUnknown) {
+        const double along = t_enter * p.sensor_range;
+        if (unknown_start < 0) unknown_start = along;
+        if (along - unknown_start > p.unknown_depth) return false;
+        emit(c);
+        return true;
+      }
+      if (!covered(c)) emit(c);
+      return s != mapping::CellState::kOccupied;
+    });
+  }
+}
+
+// Per-thread stamps over the square window of cells a viewpoint's rays can reach, so each
+// evaluation deduplicates its cells in O(1) per visit without sorting or clearing.
+struct RayScratch {
+  std::vector<std::uint32_t> stamp;
+  std::uint32_t id = 0;
+  int half = 0;
+};
+
+RayScratch& scratch_for(int half) {
+  thread_local RayScratch s;
+  if (s.half != half) {
+    s.half = half;
+    s.stamp.assign(static_cast<std::size_t>(2 * half + 1) * static_cast<std::size_t>(2 * half + 1), 0);
+    s.id = 0;
+  }
+  if (++s.id == 0) {  // wrapped: clear once every 2^32 evaluations
+    std::fill(s.stamp.begin(), s.stamp.end(), 0);
+    s.id = 1;
+  }
+  return s;
+}
+
+void sort_unique(std::vector<std::uint64_t>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+}  // namespace
+
+std::uint64_t pack_cell(const CellIndex& c) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) | static_cast<std::uint32_t>(c.y);
+}
+
+CellIndex unpack_cell(std::uint64_t key) {
+  return {static_cast<int>(static_cast<std::uint32_t>(key >> 32)), static_cast<int>(static_cast<std::uint32_t>(key))};
+}
+
+ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution)
+    : params_(params), resolution_(resolution) {
+  if (!(params_.sensor_range > 0) || !(resolution_ > 0) || params_.rays < 4 || !(params_.semantic_saturation > 0) ||
+      !(params_.unknown_depth >= 0) || !(params_.semantic_radius > 0)) {
+    throw Error("viewpoint evaluator: need sensor_range > 0, resolution > 0, rays >= 4, saturation > 0, "
+                "unknown_depth >= 0, semantic_radius > 0");
+  }
+  // S_cov,max: the same rays from a cell centre in a free world the camera has never seen, where
+  // every ray runs to full range and every cell it visits counts.
+  std::vector<std::uint64_t> cells;
+  const Vec2 centre{resolution_ / 2, resolution_ / 2};
+  cast_coverage_rays(
+      centre, params_, resolution_, [](const CellIndex&) { return mapping::CellState::kFree; },
+      [](const CellIndex&) { return false; }, [&](const CellIndex& c) { cells.push_back(pack_cell(c)); });
+  window_half_ = static_cast<int>(std::ceil(params_.sensor_range / resolution_)) + 2;
+  sort_unique(cells);
+  max_coverage_ = std::max<int>(1, static_cast<int>(cells.size()));
+}
+
+double ViewpointEvaluator::score(int coverage, int semantic_count) const {
+  const double cov = static_cast<double>(coverage) / max_coverage_;
+  const double sem = std::min(1.0, semantic_count / params_.semantic_saturation);
+  return params_.lambda1 * cov + params_.lambda2 * sem;
+}
+
+Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const CameraCoverage* camera,
+                                       const SemanticIndex& cloud, const Vec2& v) const {
+  Viewpoint out;
+  out.position = v;
+  RayScratch& scratch = scratch_for(window_half_);
+  const CellIndex vc = grid.to_index(v);
+  const int side = 2 * window_half_ + 1;
+  cast_coverage_rays(
+      v, params_, resolution_, [&](const CellIndex& c) { return grid.state(c); },
+      [&](const CellIndex& c) { return camera == nullptr || camera->covered(c); },
+      [&](const CellIndex& c) {
+        const int lx = c.x - vc.x + window_half_, ly = c.y - vc.y + window_half_;
+        auto& st = scratch.stamp[static_cast<std::size_t>(ly) * static_cast<std::size_t>(side) + static_cast<std::size_t>(lx)];
+        if (st == scratch.id) return;
+        st = scratch.id;
+        out.unknown_cells.push_back(pack_cell(c));
+      });
+  out.coverage = static_cast<int>(out.unknown_cells.size());
+  if (params_.lambda2 > 0) {
+    cloud.for_each_within(v, params_.semantic_radius, [&](std::size_t i, const SemanticPoint& p, double) {
+      if (p.relevance >= params_.effective_relevance) out.semantic_ids.push_back(static_cast<std::uint32_t>(i));
+    });
+    std::sort(out.semantic_ids.begin(), out.semantic_ids.end());
+  }
+  out.semantic_count = static_cast<int>(out.semantic_ids.size());
+  out.coverage_term = static_cast<double>(out.coverage) / max_coverage_;
+  out.semantic_term = std::min(1.0, out.semantic_count / params_.semantic_saturation);
+  out.score = params_.lambda1 * out.coverage_term + params_.lambda2 * out.semantic_term;
+  return out;
+}
+
+void ViewpointEvaluator::screen(ViewpointSet& set) const {
+  set.weighted.clear();
+  set.screened.clear();
+  set.final.clear();
+  for (std::size_t i = 0; i < set.sampled.size(); ++i) {
+    const auto& v = set.sampled[i];
+    if (v.semantic_count > 0) set.weighted.push_back(i);
+    if (v.coverage >= params_.min_coverage_cells && v.score >= params_.screening_threshold) set.screened.push_back(i);
+  }
+  if (set.screened.empty()) return;
+  // Cells as offsets into a dense box around everything the screened candidates see, so marginal
+  // gains are array lookups.
+  int x0 = std::numeric_limits<int>::max(), y0 = x0, x1 = std::numeric_limits<int>::min(), y1 = x1;
+  std::uint32_t max_sem = 0;
+  for (const auto i : set.screened) {
+    for (const auto key : set.sampled[i].unknown_cells) {
+      const CellIndex c = unpack_cell(key);
+      x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+    }
+    for (const auto sid : set.sampled[i].semantic_ids) max_sem = std::max(max_sem, sid + 1);
+  }
+  const std::size_t width = x1 >= x0 ? static_cast<std::size_t>(x1 - x0 + 1) : 0;
+  const std::size_t height = y1 >= y0 ? static_cast<std::size_t>(y1 - y0 + 1) : 0;
+  std::vector<std::vector<std::uint32_t>> cells(set.screened.size());
+  for (std::size_t k = 0; k < set.screened.size(); ++k) {
+    for (const auto key : set.sampled[set.screened[k]].unknown_cells) {
+      const CellIndex c = unpack_cell(key);
+      cells[k].push_back(static_cast<std::uint32_t>(static_cast<std::size_t>(c.y - y0) * width + static_cast<std::size_t>(c.x - x0)));
+    }
+  }
+  std::vector<std::uint8_t> cell_taken(width * height, 0), sem_taken(max_sem, 0);
+  // Marginal score of candidate k now, or -1 when it would reveal fewer than min_coverage_cells.
+  auto marginal = [&](std::size_t k) {
+    int new_cells = 0, new_sem = 0;
+    for (const auto id : cells[k]) new_cells += cell_taken[id] ? 0 : 1;
+    for (const auto sid : set.sampled[set.screened[k]].semantic_ids) new_sem += sem_taken[sid] ? 0 : 1;
+    // A pick must still reveal something: semantic density alone does not make a viewpoint.
+    return new_cells < params_.min_coverage_cells ? -1.0 : score(new_cells, new_sem);
+  };
+  // Lazy greedy (marginal gains only shrink as picks accumulate): a candidate whose gain is fresh
+  // for this round and tops the heap is the exact greedy pick; ties go to the lower index.
+  struct Entry {
+    double gain;
+    std::size_t k;
+    std::size_t round;
+  };
+  auto worse = [](const Entry& a, const Entry& b) { return a.gain != b.gain ? a.gain < b.gain : a.k > b.k; };
+  std::vector<Entry> heap;
+  for (std::size_t k = 0; k < set.screened.size(); ++k) heap.push_back({marginal(k), k, 0});
+  std::make_heap(heap.begin(), heap.end(), worse);
+  std::size_t round = 0;
+  while (!heap.empty() && static_cast<int>(set.final.size()) < params_.max_final) {
+    std::pop_heap(heap.begin(), heap.end(), worse);
+    Entry top = heap.back();
+    heap.pop_back();
+    if (top.round != round) {
+      top.gain = marginal(top.k);
+      top.round = round;
+      heap.push_back(top);
+      std::push_heap(heap.begin(), heap.end(), worse);
+      continue;
+    }
+    if (top.gain < params_.min_marginal_score) break;
+    set.final.push_back(set.screened[top.k]);
+    for (const auto id : cells[top.k]) cell_taken[id] = 1;
+    for (const auto sid : set.sampled[set.screened[top.k]].semantic_ids) sem_taken[sid] = 1;
+    ++round;
+  }
+}
+
+std::vector<Vec2> sample_traversable(const mapping::OccupancyGrid& grid, const Box2& area, int count, Rng& rng) {
+  std::vector<Vec2> out;
+  if (count <= 0) return out;
+  const CellIndex lo0 = grid.to_index(area.min), hi0 = grid.to_index(area.max);
+  const CellIndex lo{std::max(lo0.x, grid.min_index().x), std::max(lo0.y, grid.min_index().y)};
+  const CellIndex hi{std::min(hi0.x, grid.max_index().x), std::min(hi0.y, grid.max_index().y)};
+  std::vector<CellIndex> cells;
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      if (grid.is_traversable({x, y}) && area.contains(grid.to_world({x, y}))) cells.push_back({x, y});
+    }
+  }
+  // Partial Fisher-Yates: the first `count` entries become a uniform sample without replacement.
+  const std::size_t n = std::min<std::size_t>(cells.size(), static_cast<std::size_t>(count));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = i + static_cast<std::size_t>(rng.below(cells.size() - i));
+    std::swap(cells[i], cells[j]);
+    out.push_back(grid.to_world(cells[i]));
+  }
+  return out;
+}
+
+}  // namespace ssr::planning::ssr_planner

@@ -1,0 +1,91 @@
+#pragma once
+// Viewpoint level of the hierarchical evaluation (paper §III-C).
+//
+//   S_cov(v)          = N_unobserved(v): distinct unobserved cells seen from v by `rays` rays over the
+//                       occupancy grid within `sensor_range`. Unobserved = unknown (counted for at most
+//                       `unknown_depth` metres into unknown space: a sensor reveals the first unknown
+//                       cells beyond the known boundary, not what lies behind them), or known but never
+//                       in the camera's view (CameraCoverage). Rays stop after the first occupied cell.
+//   S_sem-density(v)  = number of effective semantic points (relevance >= effective_relevance)
+//                       within the infinitely tall cylinder of radius r around v.
+//   S_viewpoint(v)    = λ1 · S_cov / S_cov,max + λ2 · min(1, S_sem-density / saturation)
+//                       where S_cov,max is S_cov from the same rays in an unseen free world, so both
+//                       terms lie in [0, 1] and λ1, λ2 are their relative weights.
+//
+// Screening: stage 1 keeps candidates with S_cov >= min_coverage_cells and S_viewpoint >= threshold;
+// stage 2 picks greedily by marginal score (cells and semantic points already claimed by earlier
+// picks count no more), stopping below min_marginal_score or at max_final viewpoints.
+#include <cstdint>
+#include <vector>
+
+#include "ssr/core/geometry.hpp"
+#include "ssr/core/random.hpp"
+#include "ssr/mapping/occupancy_grid.hpp"
+#include "ssr/planning/ssr/camera_coverage.hpp"
+#include "ssr/planning/ssr/semantic_index.hpp"
+
+namespace ssr::planning::ssr_planner {
+
+struct ViewpointParams {
+  double lambda1 = 1.0;
+  double lambda2 = 1.0;
+  double sensor_range = 4.0;
+  int rays = 120;
+  double unknown_depth = 1.0;
+  double semantic_radius = 1.5;       ///< r
+  double effective_relevance = 0.2;
+  double semantic_saturation = 8.0;
+  int min_coverage_cells = 3;
+  double screening_threshold = 0.05;
+  double min_marginal_score = 0.05;
+  int max_final = 12;
+};
+
+struct Viewpoint {
+  Vec2 position;
+  int coverage = 0;              ///< S_cov
+  int semantic_count = 0;        ///< S_sem-density
+  double coverage_term = 0;      ///< S_cov / S_cov,max
+  double semantic_term = 0;      ///< min(1, S_sem-density / saturation)
+  double score = 0;              ///< S_viewpoint
+  std::vector<std::uint64_t> unknown_cells;  ///< packed keys of the counted cells (distinct), for marginal gains
+  std::vector<std::uint32_t> semantic_ids;   ///< indices into the SemanticIndex
+};
+
+/// The candidate sets of one cycle, for planning and for the Figure-5 pictures.
+struct ViewpointSet {
+  std::vector<Viewpoint> sampled;     ///< every candidate (yellow)
+  std::vector<std::size_t> weighted;  ///< candidates with S_sem-density > 0 (purple)
+  std::vector<std::size_t> screened;  ///< passed stage 1
+  std::vector<std::size_t> final;     ///< picked by stage 2, in pick order (blue)
+};
+
+std::uint64_t pack_cell(const CellIndex& c);
+CellIndex unpack_cell(std::uint64_t key);
+
+class ViewpointEvaluator {
+ public:
+  /// Throws ssr::Error on non-positive ranges, rays < 4 or saturation <= 0.
+  ViewpointEvaluator(ViewpointParams params, double resolution);
+  const ViewpointParams& params() const { return params_; }
+  int max_coverage() const { return max_coverage_; }  ///< S_cov,max
+
+  /// `camera` null: every known cell counts as covered (only unknown cells are unobserved).
+  Viewpoint evaluate(const mapping::OccupancyGrid& grid, const CameraCoverage* camera, const SemanticIndex& cloud,
+                     const Vec2& v) const;
+  /// S_viewpoint from the two raw counts.
+  double score(int coverage, int semantic_count) const;
+  /// Stage 1 + stage 2 over `sampled` (fills screened, weighted and final).
+  void screen(ViewpointSet& set) const;
+
+ private:
+  ViewpointParams params_;
+  double resolution_;
+  int max_coverage_ = 1;
+  int window_half_ = 1;  ///< cells from a viewpoint to the edge of what its rays can reach
+};
+
+/// Up to `count` distinct traversable cells whose centres lie inside `area`, uniformly at random.
+std::vector<Vec2> sample_traversable(const mapping::OccupancyGrid& grid, const Box2& area, int count, Rng& rng);
+
+}  // namespace ssr::planning::ssr_planner

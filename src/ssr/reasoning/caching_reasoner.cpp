@@ -1,0 +1,179 @@
+#include "ssr/reasoning/caching_reasoner.hpp"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "ssr/core/error.hpp"
+#include "ssr/reasoning/openai_backend.hpp"
+#include "ssr/reasoning/text_normalize.hpp"
+
+namespace ssr::reasoning {
+namespace {
+
+constexpr std::string_view kParseTag = "parse|";
+constexpr std::string_view kRelevanceTag = "rel|";
+
+Clock::TimePoint::duration ttl_of(const ReasoningOptions& o) {
+  if (!(std::isfinite(o.cache_ttl_hours) && o.cache_ttl_hours > 0))
+    throw Error("reasoning: cache_ttl_hours must be > 0, got " + std::to_string(o.cache_ttl_hours));
+  return std::chrono::duration_cast<Clock::TimePoint::duration>(std::chrono::duration<double, std::ratio<3600>>(o.cache_ttl_hours));
+}
+
+std::size_t capacity_of(const ReasoningOptions& o) {
+  if (o.cache_capacity == 0) throw Error("reasoning: cache_capacity must be > 0");
+  return o.cache_capacity;
+}
+
+bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
+
+}  // namespace
+
+CachingReasoner::CachingReasoner(ReasoningBackend backend, std::shared_ptr<const KnowledgeBase> kb,
+                                 const ReasoningOptions& options, std::shared_ptr<const Clock> clock)
+    : backend_(std::move(backend)),
+      kb_(std::move(kb)),
+      clock_(std::move(clock)),
+      prefix_(backend_.name + "|" + backend_.model + "|" + backend_.version + "|"),
+      parse_cache_(capacity_of(options), ttl_of(options), clock_),
+      relevance_cache_(capacity_of(options), ttl_of(options), clock_) {
+  if (!backend_.parser || !backend_.scorer) throw Error("reasoning: backend '" + backend_.name + "' is incomplete");
+  if (!kb_) throw Error("reasoning: no knowledge base");
+  if (!options.cache_file.empty()) {
+    file_ = std::make_unique<CacheFile>(options.cache_file);
+    load_file(*clock_, ttl_of(options));
+  }
+}
+
+void CachingReasoner::load_file(const Clock& clock, Clock::TimePoint::duration ttl) {
+  const CacheFileContents contents = file_->load(clock, ttl);
+  garbage_in_file_ = contents.garbage_lines;
+  for (const auto& r : contents.records) {
+    if (!starts_with(r.key, prefix_)) continue;  // another backend, model or knowledge version
+    const std::string_view rest = std::string_view(r.key).substr(prefix_.size());
+    bool stored = false;
+    if (starts_with(rest, kParseTag) && r.value.is_object() && r.value.contains("category") &&
+        r.value["category"].is_string()) {
+      stored = parse_cache_.put(r.key, r.value["category"].get<std::string>(), r.stored_at);
+    } else if (starts_with(rest, kRelevanceTag) && r.value.is_object() && r.value.contains("reason")) {
+      CachedRelevance c;
+      const auto& s = r.value.contains("score") ? r.value["score"] : nlohmann::json();
+      if (s.is_number() && std::isfinite(s.get<double>()) && s.get<double>() >= 0 && s.get<double>() <= 1)
+        c.score = s.get<double>();
+      else if (!s.is_null())
+        continue;  // out-of-range score: treat as garbage
+      if (!r.value["reason"].is_string()) continue;
+      c.reason = r.value["reason"].get<std::string>();
+      stored = relevance_cache_.put(r.key, std::move(c), r.stored_at);
+    }
+    if (stored) ++loaded_from_file_;
+  }
+}
+
+void CachingReasoner::persist(const std::string& key, const nlohmann::json& value) {
+  if (file_) file_->append({key, value, clock_->now()});
+}
+
+void CachingReasoner::count(std::int64_t ReasoningStats::*field, std::int64_t n) {
+  std::lock_guard lock(stats_mutex_);
+  stats_.*field += n;
+}
+
+Goal CachingReasoner::parse(std::string_view instruction) {
+  count(&ReasoningStats::parse_calls);
+  const std::string key = prefix_ + std::string(kParseTag) + normalize_phrase(instruction);
+  if (auto hit = parse_cache_.get(key)) {
+    count(&ReasoningStats::cache_hits);
+    return Goal{*hit, std::string(instruction)};
+  }
+  count(&ReasoningStats::cache_misses);
+  Goal goal = backend_.parser->parse(instruction);  // throws on no known object: nothing cached
+  parse_cache_.put(key, goal.category);
+  persist(key, {{"category", goal.category}});
+  goal.raw_instruction = std::string(instruction);
+  return goal;
+}
+
+std::vector<Relevance> CachingReasoner::relevance(std::string_view target, const std::vector<std::string>& labels) {
+  const std::string target_key = prefix_ + std::string(kRelevanceTag) + normalize_phrase(target) + "|";
+  std::vector<Relevance> out(labels.size());
+  std::vector<std::string> keys(labels.size());
+  std::vector<std::string> batch;                      // uncached labels, each once
+  std::unordered_map<std::string, std::size_t> slot;   // key -> index in batch
+  std::int64_t hits = 0, misses = 0, meaningless = 0;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    out[i].label = labels[i];
+    const std::string phrase = normalize_phrase(labels[i]);
+    if (kb_->is_meaningless_normalized(phrase) || phrase.empty()) {
+      out[i].reason = "meaningless label";
+      ++meaningless;
+      continue;
+    }
+    keys[i] = target_key + phrase;
+    if (auto hit = relevance_cache_.get(keys[i])) {
+      out[i].score = hit->score;
+      out[i].reason = hit->reason;
+      ++hits;
+    } else if (slot.count(keys[i])) {
+      ++hits;  // a duplicate within this call is answered by the same backend query
+    } else {
+      ++misses;
+      slot.emplace(keys[i], batch.size());
+      batch.push_back(labels[i]);
+    }
+  }
+  {
+    std::lock_guard lock(stats_mutex_);
+    stats_.relevance_queries += static_cast<std::int64_t>(labels.size());
+    stats_.cache_hits += hits;
+    stats_.cache_misses += misses;
+    stats_.meaningless_filtered += meaningless;
+  }
+  if (batch.empty()) return out;
+  const std::vector<Relevance> answers = backend_.scorer->score(target, batch);
+  if (answers.size() != batch.size())
+    throw Error("reasoning: backend '" + backend_.name + "' answered " + std::to_string(answers.size()) +
+                " scores for " + std::to_string(batch.size()) + " labels");
+  for (const auto& [key, b] : slot) {
+    relevance_cache_.put(key, CachedRelevance{answers[b].score, answers[b].reason});
+    // A fallback answer (LLM unreachable) is kept for this run but not written to the file, so a
+    // rerun with the server back asks the LLM again.
+    if (starts_with(answers[b].reason, kFallbackReasonPrefix)) continue;
+    persist(key, {{"score", answers[b].score ? nlohmann::json(*answers[b].score) : nlohmann::json()},
+                  {"reason", answers[b].reason}});
+  }
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (keys[i].empty() || out[i].score || !out[i].reason.empty()) continue;
+    const auto it = slot.find(keys[i]);
+    if (it == slot.end()) continue;
+    out[i].score = answers[it->second].score;
+    out[i].reason = answers[it->second].reason;
+  }
+  return out;
+}
+
+bool CachingReasoner::is_meaningless(std::string_view label) const { return kb_->is_meaningless(label); }
+
+std::vector<std::string> CachingReasoner::known_categories() const {
+  auto names = backend_.parser->known_categories();
+  return names.empty() ? kb_->category_names() : names;
+}
+
+ReasoningStats CachingReasoner::stats() const {
+  ReasoningStats s;
+  {
+    std::lock_guard lock(stats_mutex_);
+    s = stats_;
+  }
+  if (backend_.stats) {
+    const ReasoningStats b = backend_.stats();
+    s.llm_requests += b.llm_requests;
+    s.llm_failures += b.llm_failures;
+    s.fallbacks += b.fallbacks;
+    s.prompt_tokens += b.prompt_tokens;
+    s.completion_tokens += b.completion_tokens;
+    s.llm_latency_ms += b.llm_latency_ms;
+  }
+  return s;
+}
+
+}  // namespace ssr::reasoning

@@ -1,0 +1,106 @@
+#include "ssr/sim/robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ssr/core/error.hpp"
+
+namespace ssr::sim {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kMinMove = 1e-9;  // below this a "move" is no motion
+
+}  // namespace
+
+bool RobotOptions::is_valid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(max_turn_deg > 0 && max_turn_deg <= 180)) return fail("max_turn_deg must be in (0, 180], got " + std::to_string(max_turn_deg));
+  if (!(max_step > 0)) return fail("max_step must be > 0, got " + std::to_string(max_step));
+  if (!(move_heading_tolerance_deg > 0 && move_heading_tolerance_deg <= 180)) {
+    return fail("move_heading_tolerance_deg must be in (0, 180], got " + std::to_string(move_heading_tolerance_deg));
+  }
+  if (!(waypoint_tolerance >= 0)) return fail("waypoint_tolerance must be >= 0, got " + std::to_string(waypoint_tolerance));
+  if (collision_bisections < 1 || collision_bisections > 40) {
+    return fail("collision_bisections must be in [1, 40], got " + std::to_string(collision_bisections));
+  }
+  return true;
+}
+
+RobotOptions read_robot_options(ConfigReader reader) {
+  RobotOptions o;
+  reader.get("max_turn_deg", o.max_turn_deg);
+  reader.get("max_step", o.max_step);
+  reader.get("move_heading_tolerance_deg", o.move_heading_tolerance_deg);
+  reader.get("waypoint_tolerance", o.waypoint_tolerance);
+  reader.get("collision_bisections", o.collision_bisections);
+  reader.finish();
+  std::string error;
+  if (!o.is_valid(&error)) throw Error(reader.source() + ": robot: " + error);
+  return o;
+}
+
+Robot::Robot(const NavGrid& grid, const Pose2& start, RobotOptions options)
+    : grid_(&grid), options_(options), pose_(start) {
+  std::string error;
+  if (!options_.is_valid(&error)) throw Error("robot options: " + error);
+  if (!is_finite(start)) throw Error("robot start pose must be finite");
+  if (!grid.navigable(start.position())) {
+    throw Error("robot start (" + std::to_string(start.x) + ", " + std::to_string(start.y) +
+                ") is not navigable (inside an obstacle, too close to a wall or off the floor)");
+  }
+  pose_.yaw = wrap_angle(pose_.yaw);
+}
+
+StepOutcome Robot::step(const std::vector<Vec2>& path) {
+  StepOutcome out;
+  if (std::any_of(path.begin(), path.end(), [](const Vec2& p) { return !is_finite(p); })) {
+    ++invalid_commands_;
+    out.invalid_command = true;
+    return out;
+  }
+  const Vec2 here = pose_.position();
+  auto target = std::find_if(path.begin(), path.end(),
+                             [&](const Vec2& p) { return distance(p, here) > options_.waypoint_tolerance; });
+  if (target == path.end()) {
+    out.idle = true;
+    return out;
+  }
+  const Vec2 delta = *target - here;
+  const double error = wrap_angle(std::atan2(delta.y, delta.x) - pose_.yaw);
+  const double max_turn = options_.max_turn_deg * kDegToRad;
+  const double turn = std::clamp(error, -max_turn, max_turn);
+  pose_.yaw = wrap_angle(pose_.yaw + turn);
+  out.turned = turn != 0.0;
+  if (std::abs(error - turn) >= options_.move_heading_tolerance_deg * kDegToRad) return out;
+
+  const double length = std::min(options_.max_step, delta.norm());
+  const Vec2 heading{std::cos(pose_.yaw), std::sin(pose_.yaw)};
+  const Vec2 goal = here + heading * length;
+  double travelled = length;
+  if (!grid_->line_of_sight(here, goal) || !grid_->navigable(goal)) {
+    // Bisect for the last free point along the segment; the robot stops there.
+    double free = 0.0, blocked = 1.0;
+    for (int i = 0; i < options_.collision_bisections; ++i) {
+      const double mid = 0.5 * (free + blocked);
+      const Vec2 p = here + heading * (length * mid);
+      if (grid_->line_of_sight(here, p) && grid_->navigable(p)) free = mid;
+      else blocked = mid;
+    }
+    travelled = length * free;
+    out.collided = true;
+    ++collisions_;
+  }
+  if (travelled > kMinMove) {
+    pose_.x += heading.x * travelled;
+    pose_.y += heading.y * travelled;
+    out.moved = true;
+    out.distance = travelled;
+  }
+  return out;
+}
+
+}  // namespace ssr::sim

@@ -1,0 +1,70 @@
+#pragma once
+// The simulated robot: a disc that follows the waypoints of the planner's latest Command.
+//
+// Each step (docs/evaluation.md §Robot):
+//   1. waypoints within waypoint_tolerance of the robot are consumed (dropped from the front);
+//   2. the robot turns toward the first remaining waypoint by at most max_turn_deg;
+//   3. only if it now faces the waypoint within move_heading_tolerance_deg does it move, along
+//      its heading, by min(max_step, distance to the waypoint); otherwise it only turned;
+//   4. the move is collision-checked against the ground-truth NavGrid (cells whose centre keeps
+//      a disc of robot_radius clear of walls and floor-standing objects, and on the floor): a
+//      blocked move stops at the last free point on the segment (no sliding along the wall) and
+//      counts a collision.
+// A command with a non-finite waypoint is invalid: counted, the robot does not move or turn.
+// An empty path (or one fully consumed) leaves the robot where it is.
+#include <string>
+#include <vector>
+
+#include "ssr/core/config.hpp"
+#include "ssr/core/geometry.hpp"
+#include "ssr/sim/nav_grid.hpp"
+
+namespace ssr::sim {
+
+struct RobotOptions {
+  double max_turn_deg = 30.0;              ///< per step
+  double max_step = 0.25;                  ///< metres per step
+  /// Move only when, after the turn, the waypoint is within this angle of the heading. Small, so
+  /// a step is "turn up to 30 deg, then drive straight at the waypoint" and a waypoint in line of
+  /// sight is reached without grazing walls; raise it to let the robot drive off-line.
+  double move_heading_tolerance_deg = 0.5;
+  double waypoint_tolerance = 0.1;         ///< metres: a waypoint this close counts as reached
+  int collision_bisections = 12;           ///< refinement of the last free point of a blocked move
+  bool is_valid(std::string* error) const;
+};
+
+/// Reads the keys above (unknown keys rejected) and validates; throws ssr::Error.
+RobotOptions read_robot_options(ConfigReader reader);
+
+struct StepOutcome {
+  bool moved = false;          ///< position changed
+  bool turned = false;         ///< heading changed
+  bool collided = false;       ///< the move was cut short by an obstacle
+  bool invalid_command = false;
+  bool idle = false;           ///< no waypoint left to drive to
+  double distance = 0;         ///< metres travelled this step
+};
+
+class Robot {
+ public:
+  /// The grid must outlive the robot. Throws ssr::Error if the start is not navigable or the
+  /// options are invalid.
+  Robot(const NavGrid& grid, const Pose2& start, RobotOptions options = {});
+
+  /// Executes one step of the given command path (the first waypoint is the nearest).
+  StepOutcome step(const std::vector<Vec2>& path);
+
+  const Pose2& pose() const { return pose_; }
+  int collisions() const { return collisions_; }
+  int invalid_commands() const { return invalid_commands_; }
+  const RobotOptions& options() const { return options_; }
+
+ private:
+  const NavGrid* grid_;
+  RobotOptions options_;
+  Pose2 pose_;
+  int collisions_ = 0;
+  int invalid_commands_ = 0;
+};
+
+}  // namespace ssr::sim

@@ -1,0 +1,107 @@
+// Loads a generated HTML replay in headless Chromium and checks that it rendered: the screenshot
+// is not blank, the path and robot move between step 0 and the last step, and the page reports
+// no script error. Skipped (with the reason) when /usr/bin/chromium is not installed; CI installs
+// it through scripts/install-deps.sh --dev.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "replay_fixture.hpp"
+#include "ssr/core/file_io.hpp"
+#include "ssr/eval/plots.hpp"
+
+namespace ssr::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kChromium = "/usr/bin/chromium";
+constexpr int kBrowserTimeoutS = 60;
+constexpr int kWindowWidth = 1300;
+constexpr int kWindowHeight = 900;
+constexpr int kMinInkPixels = 20000;     // a drawn floor plan covers far more than this
+constexpr int kMinChangedPixels = 200;   // the path and robot of a multi-metre move
+
+// Built with append: GCC 12 warns falsely on "literal" + std::string at -O3.
+std::string quoted(const fs::path& p) { return std::string("'").append(p.string()).append("'"); }
+
+class Browser {
+ public:
+  explicit Browser(const fs::path& work) : work_(work) {}
+  // Runs chromium with `action` (e.g. --screenshot=F or --dump-dom) on `url`; returns stdout.
+  std::string run(const std::string& action, const std::string& url, const std::string& tag) {
+    const fs::path profile = work_ / std::string("profile_").append(tag);
+    fs::create_directories(profile);
+    const fs::path out = work_ / std::string(tag).append(".out");
+    const fs::path err = work_ / std::string(tag).append(".err");
+    std::ostringstream cmd;
+    cmd << "timeout " << kBrowserTimeoutS << " " << kChromium
+        << " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+           " --disable-background-networking --disable-component-update --disable-sync"
+           " --disable-dev-shm-usage --hide-scrollbars --window-size="
+        << kWindowWidth << "," << kWindowHeight << " --user-data-dir=" << quoted(profile)
+        << " --enable-logging=stderr --v=0 " << action << " '" << url << "' > " << quoted(out) << " 2> " << quoted(err);
+    const int rc = std::system(cmd.str().c_str());
+    stderr_ = fs::exists(err) ? read_file(err) : "";
+    EXPECT_EQ(rc, 0) << cmd.str() << "\n" << stderr_;
+    return fs::exists(out) ? read_file(out) : "";
+  }
+  const std::string& last_stderr() const { return stderr_; }
+
+ private:
+  fs::path work_;
+  std::string stderr_;
+};
+
+int ink_pixels(const RasterImage& img) {
+  int n = 0;
+  for (auto p : img.pixels) n += (p & 0xffffff) != 0xffffff && (p & 0xffffff) != 0xfafafa;
+  return n;
+}
+
+int changed_pixels(const RasterImage& a, const RasterImage& b) {
+  int n = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) n += a.pixels[i] != b.pixels[i];
+  return n;
+}
+
+TEST(HtmlBrowser, ReplayRendersAndSliderMovesTheRobot) {
+  if (!fs::exists(kChromium)) {
+    GTEST_SKIP() << kChromium << " not found: install Debian's `chromium` (scripts/install-deps.sh --dev) to run "
+                 << "the headless-browser check of the HTML replay";
+  }
+  const fs::path work = fs::temp_directory_path() / std::string("ssr_browser_test_").append(std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  auto f = testing::make_replay_fixture();
+  ASSERT_GT(f.run.positions.size(), 5u);
+  const fs::path page = work / "replay.html";
+  write_html_replay(page, f.truth->scene(), f.episode, f.run, f.recorder);
+  const int last = static_cast<int>(f.run.positions.size()) - 1;
+  const std::string url = std::string("file://").append(page.string());
+  const std::string step_last = std::string("?step=").append(std::to_string(last));
+  Browser browser(work);
+
+  const std::string dom = browser.run("--dump-dom", url + step_last, "dom");
+  EXPECT_NE(dom.find(std::string("<title>replay ok step ").append(std::to_string(last)).append("</title>")),
+            std::string::npos)
+      << dom.substr(0, 400);
+  EXPECT_NE(dom.find("<div id=\"status\">ok</div>"), std::string::npos);
+  EXPECT_EQ(browser.last_stderr().find("Uncaught"), std::string::npos) << browser.last_stderr();
+  EXPECT_EQ(browser.last_stderr().find(":CONSOLE"), std::string::npos) << browser.last_stderr();
+
+  browser.run(std::string("--screenshot=").append((work / "first.png").string()), url + "?step=0", "first");
+  browser.run(std::string("--screenshot=").append((work / "last.png").string()), url + step_last, "last");
+  const auto first = read_png(work / "first.png");
+  const auto final_shot = read_png(work / "last.png");
+  ASSERT_EQ(first.width, final_shot.width);
+  ASSERT_EQ(first.height, final_shot.height);
+  EXPECT_GT(ink_pixels(first), kMinInkPixels);
+  EXPECT_GT(changed_pixels(first, final_shot), kMinChangedPixels);
+  if (!HasFailure()) fs::remove_all(work);
+}
+
+}  // namespace
+}  // namespace ssr::eval

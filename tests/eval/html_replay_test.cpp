@@ -1,0 +1,109 @@
+#include "ssr/eval/html_replay.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "replay_fixture.hpp"
+#include "ssr/core/error.hpp"
+#include "ssr/core/file_io.hpp"
+
+namespace ssr::eval {
+namespace {
+
+// Counts cycles it was asked for a snapshot and labels each snapshot with the call number.
+class CountingPolicy : public planning::Policy {
+ public:
+  void reset(const Goal&) override {}
+  Command step(const Observation&) override { return {}; }
+  planning::PlannerStats stats() const override { return {}; }
+  planning::PlannerSnapshot snapshot() const override {
+    planning::PlannerSnapshot s;
+    s.mode = "call" + std::to_string(++calls_);
+    return s;
+  }
+  mutable int calls_ = 0;
+};
+
+std::size_t count(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
+TEST(HtmlReplay, RunLengthEncodingRoundTrips) {
+  const std::vector<std::uint8_t> cells = {0, 0, 1, 2, 2, 2};
+  EXPECT_EQ(run_length_encode(cells), (std::vector<int>{0, 2, 1, 1, 2, 3}));
+  EXPECT_EQ(run_length_decode(run_length_encode(cells)), cells);
+  EXPECT_TRUE(run_length_encode({}).empty());
+  EXPECT_THROW(run_length_decode({1}), Error);
+  EXPECT_THROW(run_length_decode({300, 1}), Error);
+}
+
+TEST(HtmlReplay, RecorderKeepsEveryKthSnapshotAndTheLast) {
+  ReplayOptions options;
+  options.snapshot_every = 3;
+  ReplayRecorder recorder(options);
+  CountingPolicy policy;
+  for (int cycle = 0; cycle <= 7; ++cycle) {
+    Observation obs;
+    if (cycle == 4) obs.detections.push_back({"chair", 0.9, {1, 2, 0.5}, 40});
+    recorder.on_step(cycle, obs, policy);
+  }
+  recorder.finish(7, policy);
+  recorder.finish(7, policy);  // no duplicate
+  ASSERT_EQ(recorder.frames().size(), 4u);
+  EXPECT_EQ(recorder.frames()[0].cycle, 0);
+  EXPECT_EQ(recorder.frames()[1].cycle, 3);
+  EXPECT_EQ(recorder.frames()[2].cycle, 6);
+  EXPECT_EQ(recorder.frames()[3].cycle, 7);
+  EXPECT_EQ(policy.calls_, 4);  // snapshots are only taken when kept
+  ASSERT_EQ(recorder.detections().size(), 1u);
+  EXPECT_EQ(recorder.detections()[0].cycle, 4);
+  options.snapshot_every = 0;
+  EXPECT_THROW(ReplayRecorder{options}, Error);
+}
+
+TEST(HtmlReplay, JsonHoldsPathStepsFramesAndCompressedMap) {
+  auto f = testing::make_replay_fixture();
+  planning::PlannerSnapshot s;
+  s.map = {{-1.0, -2.0}, 0.5, 4, 2, {0, 0, 1, 1, 1, 2, 0, 0}};
+  s.regions.push_back({{{0, 0}, {2, 2}}, "active", 0.5});
+  s.points["viewpoints_final"].push_back({{1.0, 1.0}, 0.25});
+  f.recorder.add_frame({0, s});
+  const auto j = nlohmann::json::parse(replay_json(f.truth->scene(), f.episode, f.run, f.recorder));
+  EXPECT_EQ(j["format"], "ssr-replay/1");
+  EXPECT_EQ(j["positions"].size(), f.run.positions.size());
+  EXPECT_EQ(j["steps"].size(), f.run.steps.size());
+  EXPECT_EQ(j["scene"]["walls"].size(), f.truth->scene().walls.size());
+  EXPECT_EQ(j["episode"]["goal_category"], f.episode.goal_category);
+  const auto& frame = j["frames"].back();
+  EXPECT_EQ(frame["cycle"], 0);
+  EXPECT_EQ(frame["map"]["rle"].get<std::vector<int>>(), (std::vector<int>{0, 2, 1, 3, 2, 1, 0, 2}));
+  EXPECT_EQ(frame["regions"][0][2], "active");
+  EXPECT_DOUBLE_EQ(frame["points"]["viewpoints_final"][0][2].get<double>(), 0.25);
+  EXPECT_GT(f.run.positions.size(), 5u);  // the robot moved
+}
+
+TEST(HtmlReplay, PageIsSelfContainedAndScriptSafe) {
+  auto f = testing::make_replay_fixture();
+  f.episode.instruction = "find </script><b>it</b> ü";
+  const auto page = html_replay(f.truth->scene(), f.episode, f.run, f.recorder);
+  EXPECT_EQ(page.find("http://"), std::string::npos);
+  EXPECT_EQ(page.find("https://"), std::string::npos);
+  EXPECT_EQ(page.find("src="), std::string::npos);  // no external scripts or images
+  EXPECT_EQ(count(page, "</script>"), 1u);          // the instruction cannot close the script
+  EXPECT_NE(page.find("<canvas id=\"plan\""), std::string::npos);
+  EXPECT_NE(page.find("id=\"slider\""), std::string::npos);
+  EXPECT_NE(page.find("id=\"play\""), std::string::npos);
+  EXPECT_EQ(page.find("/*SSR_REPLAY_DATA*/"), std::string::npos);
+  for (unsigned char c : page) EXPECT_LT(c, 0x80);  // non-ASCII is \u-escaped
+  const auto path = std::filesystem::temp_directory_path() / ("ssr_replay_" + std::to_string(::getpid()) + ".html");
+  write_html_replay(path, f.truth->scene(), f.episode, f.run, f.recorder);
+  EXPECT_EQ(read_file(path), page);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace ssr::eval

@@ -1,0 +1,165 @@
+// Closed-loop episodes end to end: oracle upper bound, frontier baseline, mis-parse handling,
+// and the files `run` writes.
+#include "ssr/eval/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "ssr/core/file_io.hpp"
+#include "ssr/eval/commands.hpp"
+#include "ssr/eval/episode_generator.hpp"
+#include "ssr/sim/house_generator.hpp"
+
+namespace ssr::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fixture_path(const std::string& name) {
+  return std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/" + name + ".json";
+}
+
+PlannerSpec spec(const std::string& name) {
+  static auto reasoner = reasoning::make_reasoner();
+  return {name, YAML::Node(), reasoner};
+}
+
+std::vector<Episode> episodes_for(const std::shared_ptr<const SceneTruth>& truth, int n, std::uint64_t seed) {
+  EpisodeGenOptions o;
+  o.per_scene = n;
+  o.seed = seed;
+  return generate_episodes({{truth, "scene.json", "s"}}, o).episodes;
+}
+
+TEST(Runner, OracleSucceedsWithNearOptimalSplOnEveryEpisode) {
+  std::vector<std::shared_ptr<const SceneTruth>> scenes{
+      std::make_shared<const SceneTruth>(sim::load_scene(fixture_path("two_rooms")))};
+  sim::HouseGeneratorOptions small;
+  small.size = sim::HouseSize::small;
+  scenes.push_back(std::make_shared<const SceneTruth>(sim::generate_house(11, small)));
+  int total = 0;
+  for (const auto& truth : scenes) {
+    for (const auto& e : episodes_for(truth, 4, 5)) {
+      const auto run = run_episode(*truth, e, spec("oracle"), RunOptions{});
+      const auto& m = run.result.metrics;
+      EXPECT_TRUE(m.success) << e.id << " " << run.result.stop_reason;
+      EXPECT_GT(m.spl, 0.95) << e.id << " p=" << m.path_length << " l=" << m.start_distance << " collisions "
+                             << m.collisions << " steps " << m.steps << " dts " << m.dts << [&] {
+                               std::string s;
+                               for (const auto& p : run.positions) s += " (" + std::to_string(p.x) + "," + std::to_string(p.y) + ")";
+                               return s;
+                             }();
+      EXPECT_EQ(run.result.termination, Termination::kStopped);
+      EXPECT_LE(m.dts, 0.1);
+      ++total;
+    }
+  }
+  EXPECT_GE(total, 6);
+}
+
+TEST(Runner, FrontierFindsTheSofaFromTheKitchen) {
+  const SceneTruth truth(sim::load_scene(fixture_path("two_rooms")));
+  Episode e;
+  e.id = "kitchen-to-sofa";
+  e.scene = "two_rooms.json";
+  e.start = {2.5, 1.2, 0.0};  // kitchen; the sofa is behind the wall with the doorway
+  e.goal_category = "sofa";
+  e.instruction = "I want to find a couch";
+  e.seed = 9;
+  e.geodesic_distance = truth.goal_field("sofa")->distance(e.start.position());
+  const auto run = run_episode(truth, e, spec("frontier"), RunOptions{});
+  EXPECT_TRUE(run.result.parse_ok);
+  EXPECT_TRUE(run.result.metrics.success) << run.result.stop_reason;
+  EXPECT_GT(run.result.metrics.spl, 0.2);
+  EXPECT_LT(run.result.metrics.steps, 200);
+}
+
+TEST(Runner, FrontierFindsGoalsInASmallGeneratedHouse) {
+  sim::HouseGeneratorOptions small;
+  small.size = sim::HouseSize::small;
+  auto truth = std::make_shared<const SceneTruth>(sim::generate_house(3, small));
+  int successes = 0, n = 0;
+  for (const auto& e : episodes_for(truth, 3, 1)) {
+    successes += run_episode(*truth, e, spec("frontier"), RunOptions{}).result.metrics.success ? 1 : 0;
+    ++n;
+  }
+  ASSERT_GT(n, 0);
+  EXPECT_GE(successes, 1) << successes << "/" << n;
+}
+
+TEST(Runner, MisparseIsRecordedAndScoredAgainstTheEpisodeGoal) {
+  const SceneTruth truth(sim::load_scene(fixture_path("two_rooms")));
+  Episode e;
+  e.id = "misparse";
+  e.start = {2.5, 1.2, 0.0};
+  e.goal_category = "chair";
+  e.instruction = "Help me find the couch";  // parses to sofa
+  e.seed = 1;
+  RunOptions o;
+  o.max_steps = 30;
+  const auto run = run_episode(truth, e, spec("random"), o);
+  EXPECT_EQ(run.result.parsed_category, "sofa");
+  EXPECT_FALSE(run.result.parse_ok);
+  EXPECT_EQ(run.result.goal_category, "chair");
+  EXPECT_NEAR(run.result.metrics.start_distance, truth.goal_field("chair")->distance(e.start.position()), 1e-12);
+
+  e.instruction = "qwzx blorp";  // names nothing
+  const auto failed = run_episode(truth, e, spec("frontier"), o);
+  EXPECT_EQ(failed.result.termination, Termination::kParseError);
+  EXPECT_FALSE(failed.result.metrics.success);
+  EXPECT_EQ(failed.result.metrics.steps, 0);
+}
+
+TEST(Runner, SameSeedSameTrajectory) {
+  const SceneTruth truth(sim::load_scene(fixture_path("two_rooms")));
+  Episode e;
+  e.id = "det";
+  e.start = {2.5, 1.2, 0.5};
+  e.goal_category = "plant";
+  e.instruction = "find plant";
+  e.seed = 77;
+  RunOptions o;
+  o.max_steps = 60;
+  const auto a = run_episode(truth, e, spec("random"), o);
+  const auto b = run_episode(truth, e, spec("random"), o);
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  for (std::size_t i = 0; i < a.positions.size(); ++i) EXPECT_EQ(a.positions[i], b.positions[i]);
+}
+
+TEST(RunCommand, WritesTrajectoryAndTopdown) {
+  const fs::path out = fs::temp_directory_path() / ("ssr_run_cmd_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  RunCommand c;
+  c.scene = fixture_path("two_rooms");
+  c.instruction = "Where is the TV?";
+  c.planner = "oracle";
+  c.seed = 2;
+  c.out = out;
+  const auto text = run_run_command(c);
+  EXPECT_NE(text.find("SUCCESS"), std::string::npos) << text;
+  const auto json = read_file(out / "trajectory.json");
+  EXPECT_NE(json.find("\"goal_category\": \"tv_monitor\""), std::string::npos);
+  EXPECT_NE(json.find("\"steps\""), std::string::npos);
+  const auto png = read_file(out / "topdown.png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+TEST(RunCommand, CliRunWritesTheFiles) {
+  if (!fs::exists(SSR_CLI_PATH)) GTEST_SKIP() << "ssrzson not built at " << SSR_CLI_PATH;
+  const fs::path out = fs::temp_directory_path() / ("ssr_cli_run_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string cmd = std::string(SSR_CLI_PATH) + " run --scene " + fixture_path("two_rooms") +
+                          " --instruction 'Help me find the sofa' --planner oracle --start 2.5,1.2,0 --out " +
+                          out.string() + " > " + (out.string() + ".log") + " 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_file(out.string() + ".log");
+  EXPECT_TRUE(fs::exists(out / "trajectory.json"));
+  EXPECT_TRUE(fs::exists(out / "topdown.png"));
+  const std::string bad = std::string(SSR_CLI_PATH) + " run --scene " + fixture_path("two_rooms") +
+                          " --instruction 'find plant' --planner oracle --start 0.0,0.0,0 > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);  // start inside a wall: a clear error
+}
+
+}  // namespace
+}  // namespace ssr::eval

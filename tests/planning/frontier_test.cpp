@@ -1,0 +1,121 @@
+// The frontier baseline and the shared goal-approach helper on hand-made observations (no
+// simulator: planner-side tests never link sim).
+#include "ssr/planning/baselines/frontier.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ssr/core/error.hpp"
+
+#include "ssr/planning/baselines/goal_approach.hpp"
+#include "ssr/planning/policy.hpp"
+
+namespace ssr::planning {
+namespace {
+
+constexpr double kLidarZ = 0.5;
+
+// A 6 x 4 m room [0,6] x [0,4] whose wall x = 6 has an opening for y in [1, 3]; returns of a
+// planar lidar at `robot` every 0.5 degrees; rays through the opening return nothing.
+Observation room_scan(const Vec2& robot, bool opening = true) {
+  Observation obs;
+  obs.pose = {robot.x, robot.y, 0};
+  obs.lidar_origin = {robot.x, robot.y, kLidarZ};
+  for (int i = 0; i < 720; ++i) {
+    const double a = i * M_PI / 360.0;
+    const Vec2 d{std::cos(a), std::sin(a)};
+    double t = 1e9;
+    if (d.x > 1e-12) t = std::min(t, (6 - robot.x) / d.x);
+    if (d.x < -1e-12) t = std::min(t, (0 - robot.x) / d.x);
+    if (d.y > 1e-12) t = std::min(t, (4 - robot.y) / d.y);
+    if (d.y < -1e-12) t = std::min(t, (0 - robot.y) / d.y);
+    const Vec2 hit = robot + d * t;
+    if (opening && std::abs(hit.x - 6) < 1e-9 && hit.y > 1 && hit.y < 3) continue;
+    obs.lidar_world.push_back({hit.x, hit.y, kLidarZ});
+  }
+  return obs;
+}
+
+Detection sighting(const std::string& category, Vec2 p, double confidence = 0.9) {
+  return Detection{category, confidence, {p.x, p.y, 0.4}, 200};
+}
+
+TEST(GoalTracker, NeedsRepeatedConfidentSightingsOfTheGoal) {
+  GoalApproachOptions o;
+  o.confirmations = 2;
+  GoalTracker t(o);
+  t.reset("chair");
+  t.observe({sighting("chair", {3, 1}), sighting("sofa", {1, 1}), sighting("chair", {5, 5}, 0.2)}, 0);
+  EXPECT_FALSE(t.confirmed({0, 0}));
+  EXPECT_EQ(t.clusters().size(), 1u);  // the sofa and the low-confidence chair are ignored
+  t.observe({sighting("chair", {3, 1})}, 0);  // same cycle again: still one cycle
+  EXPECT_FALSE(t.confirmed({0, 0}));
+  t.observe({sighting("chair", {3.4, 1})}, 1);  // within merge_radius: same object
+  ASSERT_TRUE(t.confirmed({0, 0}));
+  EXPECT_EQ(t.clusters().size(), 1u);
+  EXPECT_NEAR(t.clusters()[0].position.x, (3 * 0.9 * 2 + 3.4 * 0.9) / (0.9 * 3), 1e-9);
+  t.cluster(0).abandoned = true;
+  EXPECT_FALSE(t.confirmed({0, 0}));
+}
+
+TEST(FrontierPolicy, HeadsForTheOpening) {
+  auto policy = make_policy("frontier", {});
+  policy->reset({"toilet", "find the toilet"});
+  const auto command = policy->step(room_scan({1, 2}));
+  ASSERT_FALSE(command.stop) << command.reason;
+  ASSERT_FALSE(command.path.empty());
+  EXPECT_EQ(command.reason, "nearest frontier");
+  EXPECT_GT(command.path.back().x, 1.0);  // the unknown lies beyond the opening, to +x
+  const auto snap = policy->snapshot();
+  ASSERT_FALSE(snap.points.at("frontiers").empty());
+  double nearest = 1e9;
+  for (const auto& p : snap.points.at("frontiers")) nearest = std::min(nearest, distance(p.position, command.path.back()));
+  EXPECT_LT(nearest, 0.11);  // the path ends on a frontier cell
+  EXPECT_GT(snap.map.width, 0);
+}
+
+TEST(FrontierPolicy, StopsNextToAConfirmedGoalAndApproachesAFarOne) {
+  auto policy = make_policy("frontier", {});
+  policy->reset({"chair", "find a chair"});
+  auto obs = room_scan({1, 2});
+  obs.detections = {sighting("chair", {3, 3.2})};  // in scanned (known) space
+  EXPECT_EQ(policy->step(obs).reason, "nearest frontier");  // one sighting is not enough
+  const auto approach = policy->step(obs);
+  ASSERT_FALSE(approach.stop);
+  EXPECT_EQ(approach.reason, "approaching confirmed goal");
+  ASSERT_FALSE(approach.path.empty());
+  const GoalApproachOptions defaults;
+  EXPECT_LE(distance(approach.path.back(), {3, 3.2}), defaults.success_distance - defaults.stop_margin);
+
+  auto near = room_scan({2.8, 2.6});
+  near.detections = {sighting("chair", {3, 3.2})};
+  const auto stop = policy->step(near);
+  EXPECT_TRUE(stop.stop);
+  EXPECT_EQ(stop.reason, "goal confirmed and within reach");
+}
+
+TEST(FrontierPolicy, RejectsUnknownConfigKeys) {
+  YAML::Node config;
+  config["stop_margn"] = 0.2;
+  EXPECT_THROW(make_policy("frontier", {config, nullptr, 0}), Error);
+  YAML::Node bad;
+  bad["stop_margin"] = 2.0;  // >= success_distance
+  EXPECT_THROW(make_policy("frontier", {bad, nullptr, 0}), Error);
+}
+
+TEST(RandomPolicy, WandersInKnownFreeSpaceDeterministically) {
+  auto run = [](std::uint64_t seed) {
+    auto policy = make_policy("random", {YAML::Node(), nullptr, seed});
+    policy->reset({"bed", "find a bed"});
+    return policy->step(room_scan({1, 2}, false)).path;
+  };
+  const auto a = run(1);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, run(1));
+  const Vec2 end = a.back();
+  EXPECT_TRUE(end.x > 0 && end.x < 6 && end.y > 0 && end.y < 4);  // inside the scanned room
+}
+
+}  // namespace
+}  // namespace ssr::planning

@@ -1,0 +1,202 @@
+// Planner-level tests without the simulator: a hand-made 2D world of wall segments, a planar lidar
+// ring cast against it, a camera-cone "detector" and a robot that follows Command.path.
+#include "ssr/planning/ssr/ssr_policy.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "ssr/core/config.hpp"
+#include "ssr/planning/policy.hpp"
+
+namespace ssr::planning::ssr_planner {
+namespace {
+
+struct Segment {
+  Vec2 a, b;
+};
+
+struct MiniWorld {
+  std::vector<Segment> walls;
+  std::optional<Vec3> target;  ///< a "toilet" the camera can detect
+  double lidar_range = 15.0;
+  double camera_range = 4.5;  // at least the planner's sensor_range (4 m)
+  double camera_fov = 87.0 * M_PI / 180.0;
+
+  // Distance along the ray from p in direction d to the nearest wall (or infinity).
+  double cast(const Vec2& p, const Vec2& d) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& w : walls) {
+      const Vec2 e = w.b - w.a;
+      const double den = d.cross(e);
+      if (std::fabs(den) < 1e-12) continue;
+      const Vec2 ap = w.a - p;
+      const double t = ap.cross(e) / den;
+      const double u = ap.cross(d) / den;
+      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
+    }
+    return best;
+  }
+
+  Observation observe(double time, const Pose2& pose) const {
+    Observation o;
+    o.time = time;
+    o.pose = pose;
+    o.lidar_origin = {pose.x, pose.y, 0.5};
+    constexpr int kRays = 720;
+    for (int k = 0; k < kRays; ++k) {
+      const double a = 2 * M_PI * k / kRays;
+      const Vec2 d{std::cos(a), std::sin(a)};
+      const double t = std::min(cast(pose.position(), d), 30.0);
+      const Vec2 hit = pose.position() + d * t;
+      o.lidar_world.push_back({hit.x, hit.y, 0.5});
+    }
+    if (target) {
+      const Vec2 v = target->xy() - pose.position();
+      const double ang = std::fabs(wrap_angle(std::atan2(v.y, v.x) - pose.yaw));
+      if (v.norm() <= camera_range && ang <= camera_fov / 2 && cast(pose.position(), v / v.norm()) > v.norm()) {
+        o.detections.push_back({"toilet", 0.9, *target, 400});
+        o.detections.push_back({"sink", 0.8, *target + Vec3{0.5, 0, 0}, 200});
+      }
+    }
+    return o;
+  }
+};
+
+// Square room [-3, 3]² with a 1.2 m door in the east wall at y in [-0.6, 0.6], and a corridor beyond it.
+MiniWorld room_with_exit() {
+  MiniWorld w;
+  w.walls = {{{-3, -3}, {3, -3}}, {{-3, 3}, {3, 3}}, {{-3, -3}, {-3, 3}},
+             {{3, -3}, {3, -0.6}}, {{3, 0.6}, {3, 3}},
+             {{3, -0.6}, {12, -0.6}}, {{3, 0.6}, {12, 0.6}}, {{12, -0.6}, {12, 0.6}}};
+  return w;
+}
+
+// Moves the robot up to 0.25 m along the commanded path and turns it toward the motion.
+Pose2 drive(const Pose2& pose, const std::vector<Vec2>& path) {
+  constexpr double kStep = 0.25;
+  Pose2 p = pose;
+  double budget = kStep;
+  for (const auto& w : path) {
+    const Vec2 d = w - p.position();
+    const double n = d.norm();
+    if (n < 1e-6) continue;
+    const double m = std::min(n, budget);
+    p.x += d.x / n * m;
+    p.y += d.y / n * m;
+    p.yaw = std::atan2(d.y, d.x);
+    budget -= m;
+    if (budget <= 1e-9) break;
+  }
+  return p;
+}
+
+struct RunResult {
+  Pose2 final_pose;
+  bool stopped = false;
+  std::string reason;
+  int steps = 0;
+  double max_x = -1e9;
+};
+
+RunResult simulate(Policy& policy, const MiniWorld& world, Pose2 start, int max_steps) {
+  RunResult r;
+  Pose2 pose = start;
+  for (int k = 0; k < max_steps; ++k) {
+    const Command c = policy.step(world.observe(0.5 * k, pose));
+    r.steps = k + 1;
+    r.reason = c.reason;
+    if (c.stop) {
+      r.stopped = true;
+      break;
+    }
+    pose = drive(pose, c.path);
+    r.max_x = std::max(r.max_x, pose.x);
+  }
+  r.final_pose = pose;
+  return r;
+}
+
+TEST(SsrPolicy, HeadsForTheOnlyExit) {
+  const MiniWorld world = room_with_exit();
+  for (const char* name : {"ssr", "tare"}) {
+    auto policy = make_policy(name, PolicyContext{});
+    policy->reset({"toilet", "find a toilet"});
+    const RunResult r = simulate(*policy, world, {-1.5, 0.5, 0.0}, 200);
+    EXPECT_GT(r.max_x, 4.0) << name << " never went through the door; last reason: " << r.reason;
+  }
+}
+
+TEST(SsrPolicy, ApproachesAConfirmedTargetAndStopsNearIt) {
+  MiniWorld world = room_with_exit();
+  world.target = Vec3{-2.0, -2.2, 0.4};
+  auto policy = make_policy("ssr", PolicyContext{});
+  policy->reset({"toilet", "I need a toilet"});
+  const RunResult r = simulate(*policy, world, {1.5, 1.5, M_PI}, 300);
+  ASSERT_TRUE(r.stopped) << r.reason;
+  EXPECT_NE(r.reason.find("goal reached"), std::string::npos) << r.reason;
+  EXPECT_LE(distance(r.final_pose.position(), world.target->xy()), 1.0);
+}
+
+TEST(SsrPolicy, StopsWhenAClosedRoomIsExplored) {
+  MiniWorld world;
+  world.walls = {{{-2, -2}, {2, -2}}, {{-2, 2}, {2, 2}}, {{-2, -2}, {-2, 2}}, {{2, -2}, {2, 2}}};
+  auto policy = make_policy("tare", PolicyContext{});
+  policy->reset({"toilet", "find a toilet"});
+  const RunResult r = simulate(*policy, world, {0.0, 0.0, 0.0}, 400);
+  ASSERT_TRUE(r.stopped) << r.reason;
+  EXPECT_EQ(r.reason, "exploration complete: no frontier or active region left");
+}
+
+TEST(SsrPolicy, ReplansAtMostEveryReplanPeriod) {
+  const MiniWorld world = room_with_exit();
+  YAML::Node config;
+  apply_override(config, "replan_period_s=2.0");
+  PolicyContext ctx;
+  ctx.config = config;
+  auto policy = make_policy("tare", ctx);
+  policy->reset({"toilet", "find a toilet"});
+  const RunResult r = simulate(*policy, world, {-1.5, 0.5, 0.0}, 40);  // 20 s of observation time
+  ASSERT_FALSE(r.stopped) << r.reason;
+  const auto s = policy->stats();
+  EXPECT_EQ(s.counters.at("cycles"), 40);
+  // At most one replan per 2 s (plus replans when a path ran out early).
+  EXPECT_LE(s.counters.at("replans"), 40 / 4 + 8);
+  EXPECT_GE(s.counters.at("replans"), 10);
+  for (const char* stage : {"mapping", "reasoning", "viewpoints", "regions"}) {
+    EXPECT_TRUE(s.stage_ms.count(stage)) << stage;
+  }
+}
+
+TEST(SsrPolicy, SnapshotHasTheFigureFiveLayers) {
+  MiniWorld world = room_with_exit();
+  world.target = Vec3{-2.0, -2.2, 0.4};
+  auto policy = make_policy("ssr", PolicyContext{});
+  policy->reset({"toilet", "I need a toilet"});
+  simulate(*policy, world, {-1.0, -1.0, -2.0}, 3);
+  const PlannerSnapshot s = policy->snapshot();
+  for (const char* layer : {"viewpoints_sampled", "viewpoints_weighted", "viewpoints_final", "semantic_points"}) {
+    EXPECT_TRUE(s.points.count(layer)) << layer;
+  }
+  EXPECT_FALSE(s.points.at("viewpoints_sampled").empty());
+  EXPECT_GT(s.map.width, 0);
+  EXPECT_FALSE(s.regions.empty());
+}
+
+TEST(SsrPolicy, SameSeedSameCommands) {
+  const MiniWorld world = room_with_exit();
+  PolicyContext ctx;
+  ctx.seed = 17;
+  auto a = make_policy("ssr", ctx);
+  auto b = make_policy("ssr", ctx);
+  a->reset({"toilet", "x"});
+  b->reset({"toilet", "x"});
+  const RunResult ra = simulate(*a, world, {-1.5, 0.5, 0.0}, 30);
+  const RunResult rb = simulate(*b, world, {-1.5, 0.5, 0.0}, 30);
+  EXPECT_EQ(ra.final_pose, rb.final_pose);
+  EXPECT_EQ(ra.reason, rb.reason);
+}
+
+}  // namespace
+}  // namespace ssr::planning::ssr_planner

@@ -1,0 +1,191 @@
+#include "ssr/planning/ssr/viewpoints.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace ssr::planning::ssr_planner {
+namespace {
+
+using mapping::CellState;
+using mapping::OccupancyGrid;
+
+// 4 axis rays of 4 m from the centre (0.05, 0.05) of cell (0, 0): each reaches cell 40 (x = 4.05), so in an
+// unseen free world they visit 1 shared + 4 × 40 = 161 cells: S_cov,max = 161.
+ViewpointParams four_rays() {
+  ViewpointParams p;
+  p.rays = 4;
+  p.sensor_range = 4.0;
+  p.unknown_depth = 0.22;
+  p.lambda1 = 1.0;
+  p.lambda2 = 0.5;
+  p.semantic_radius = 1.5;
+  p.effective_relevance = 0.2;
+  p.semantic_saturation = 2.0;
+  p.min_coverage_cells = 3;
+  p.screening_threshold = 0.01;
+  p.min_marginal_score = 0.01;
+  p.max_final = 5;
+  return p;
+}
+
+TEST(SsrViewpoints, MaxCoverageOfTheRays) {
+  EXPECT_EQ(ViewpointEvaluator(four_rays(), 0.1).max_coverage(), 161);
+}
+
+TEST(SsrViewpoints, CoverageCountsUnknownCellsUntilWallsAndDepth) {
+  // Free cells |x|, |y| <= 9 around the viewpoint cell (0, 0) (centre (0.05, 0.05)); unknown beyond.
+  // Walls at x = -5 and y = -5 block the -x and -y rays. The +x ray meets unknown at cell 10
+  // (0.95 m along) and counts cells 10, 11, 12 (0, 0.1, 0.2 m into unknown; 13 is 0.3 m > 0.22):
+  // 3 cells; +y likewise: S_cov = 6.
+  OccupancyGrid grid;
+  for (int y = -9; y <= 9; ++y)
+    for (int x = -9; x <= 9; ++x) grid.set_cell({x, y}, CellState::kFree);
+  for (int k = -9; k <= 9; ++k) {
+    grid.set_cell({-5, k}, CellState::kOccupied);
+    grid.set_cell({k, -5}, CellState::kOccupied);
+  }
+  // Semantic points: (1, 0) I = 0.5 counts; (0, 1.2) I = 0.1 is not effective; (2, 0) is beyond r = 1.5.
+  const SemanticIndex cloud({{{1.0, 0.05}, 0.5, "sink"}, {{0.05, 1.2}, 0.1, "chair"}, {{2.0, 0.05}, 0.9, "towel"}});
+  const ViewpointEvaluator eval(four_rays(), 0.1);
+  const Viewpoint v = eval.evaluate(grid, nullptr, cloud, {0.05, 0.05});
+  EXPECT_EQ(v.coverage, 6);
+  EXPECT_EQ(v.semantic_count, 1);
+  EXPECT_DOUBLE_EQ(v.coverage_term, 6.0 / 161.0);
+  EXPECT_DOUBLE_EQ(v.semantic_term, 0.5);  // 1 / saturation 2
+  // S_viewpoint = λ1·6/161 + λ2·0.5.
+  EXPECT_NEAR(v.score, 6.0 / 161.0 + 0.25, 1e-12);
+  const std::set<std::uint64_t> cells(v.unknown_cells.begin(), v.unknown_cells.end());
+  EXPECT_TRUE(cells.count(pack_cell({10, 0})));
+  EXPECT_TRUE(cells.count(pack_cell({12, 0})));
+  EXPECT_FALSE(cells.count(pack_cell({13, 0})));
+  EXPECT_TRUE(cells.count(pack_cell({0, 11})));
+}
+
+TEST(SsrViewpoints, ScoreFormulaAndSaturation) {
+  const ViewpointEvaluator eval(four_rays(), 0.1);
+  EXPECT_DOUBLE_EQ(eval.score(161, 0), 1.0);
+  EXPECT_DOUBLE_EQ(eval.score(0, 1), 0.25);
+  EXPECT_DOUBLE_EQ(eval.score(0, 10), 0.5);  // semantic term saturates at 1
+}
+
+Viewpoint synthetic(double x, std::vector<std::uint64_t> cells, std::vector<std::uint32_t> sem, const ViewpointEvaluator& e) {
+  Viewpoint v;
+  v.position = {x, 0};
+  v.unknown_cells = std::move(cells);
+  v.semantic_ids = std::move(sem);
+  v.coverage = static_cast<int>(v.unknown_cells.size());
+  v.semantic_count = static_cast<int>(v.semantic_ids.size());
+  v.score = e.score(v.coverage, v.semantic_count);
+  return v;
+}
+
+std::vector<std::uint64_t> range(std::uint64_t a, std::uint64_t b) {
+  std::vector<std::uint64_t> out;
+  for (auto i = a; i <= b; ++i) out.push_back(i);
+  return out;
+}
+
+TEST(SsrViewpoints, GreedyScreeningDropsViewpointsThatSeeTheSameCells) {
+  const ViewpointEvaluator e(four_rays(), 0.1);
+  ViewpointSet set;
+  set.sampled.push_back(synthetic(0, range(1, 10), {}, e));   // A: 10 cells, score 10/161
+  set.sampled.push_back(synthetic(1, range(1, 9), {}, e));    // B: 9 cells, all seen by A
+  set.sampled.push_back(synthetic(2, range(20, 25), {}, e));  // C: 6 new cells
+  set.sampled.push_back(synthetic(3, range(30, 31), {0}, e)); // D: 2 cells < min_coverage_cells
+  set.sampled.push_back(synthetic(4, {}, {}, e));             // E: nothing
+  e.screen(set);
+  EXPECT_EQ(set.screened, (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_EQ(set.weighted, (std::vector<std::size_t>{3}));
+  // A first; B's marginal gain is 0 cells; C adds 6: final = A, C.
+  EXPECT_EQ(set.final, (std::vector<std::size_t>{0, 2}));
+}
+
+TEST(SsrViewpoints, SemanticPointsCountOnceInTheMarginalScore) {
+  auto p = four_rays();
+  p.lambda1 = 0.1;
+  p.lambda2 = 1.0;
+  p.semantic_saturation = 1.0;
+  const ViewpointEvaluator e(p, 0.1);
+  ViewpointSet set;
+  set.sampled.push_back(synthetic(0, range(1, 4), {7}, e));     // 0.1·4/161 + 1
+  set.sampled.push_back(synthetic(1, range(11, 14), {7}, e));   // same point: marginal 0.1·4/161 < 0.01
+  set.sampled.push_back(synthetic(2, range(21, 24), {8}, e));   // a new point
+  e.screen(set);
+  EXPECT_EQ(set.final, (std::vector<std::size_t>{0, 2}));
+}
+
+TEST(SsrViewpoints, MaxFinalCapsThePicks) {
+  auto p = four_rays();
+  p.max_final = 2;
+  const ViewpointEvaluator e(p, 0.1);
+  ViewpointSet set;
+  for (int i = 0; i < 5; ++i) set.sampled.push_back(synthetic(i, range(10 * i + 1, 10 * i + 5), {}, e));
+  e.screen(set);
+  EXPECT_EQ(set.final.size(), 2u);
+}
+
+TEST(SsrViewpoints, SamplesAreDistinctTraversableCellsInTheArea) {
+  OccupancyGrid grid;
+  for (int y = -30; y <= 30; ++y)
+    for (int x = -30; x <= 30; ++x) grid.set_cell({x, y}, CellState::kFree);
+  grid.set_cell({0, 0}, CellState::kOccupied);
+  Rng rng(42);
+  const Box2 area{{-1.0, -1.0}, {1.0, 1.0}};
+  const auto pts = sample_traversable(grid, area, 100, rng);
+  ASSERT_EQ(pts.size(), 100u);
+  std::set<std::pair<int, int>> seen;
+  for (const auto& p : pts) {
+    const CellIndex c = grid.to_index(p);
+    EXPECT_TRUE(grid.is_traversable(c));
+    EXPECT_TRUE(area.contains(p));
+    EXPECT_TRUE(seen.insert({c.x, c.y}).second) << "duplicate sample";
+  }
+  // Deterministic per seed.
+  Rng a(7), b(7);
+  EXPECT_EQ(sample_traversable(grid, area, 10, a), sample_traversable(grid, area, 10, b));
+  // Asking for more than exist returns them all.
+  Rng c(1);
+  const Box2 tiny{{2.0, 2.0}, {2.19, 2.19}};
+  EXPECT_EQ(sample_traversable(grid, tiny, 50, c).size(), 4u);
+}
+
+TEST(SsrCameraCoverage, MarksFreeCellsAndTheFirstWallInTheFov) {
+  // Free cells x in [0, 9] along the row y = 0, a wall at x = 10, free beyond it.
+  OccupancyGrid grid;
+  for (int x = -3; x <= 20; ++x) grid.set_cell({x, 0}, CellState::kFree);
+  grid.set_cell({10, 0}, CellState::kOccupied);
+  CameraCoverage cam(4.0, 1.0, 1);  // a single ray along the yaw
+  EXPECT_EQ(cam.update(grid, {0.05, 0.05, 0.0}), 11);  // cells 0..9 and the wall cell 10
+  EXPECT_TRUE(cam.covered({0, 0}));
+  EXPECT_TRUE(cam.covered({10, 0}));
+  EXPECT_FALSE(cam.covered({11, 0}));  // behind the wall
+  EXPECT_FALSE(cam.covered({-1, 0}));  // behind the camera
+  EXPECT_EQ(cam.update(grid, {0.05, 0.05, 0.0}), 0);  // nothing new
+  EXPECT_EQ(cam.covered_count(), 11u);
+}
+
+TEST(SsrCameraCoverage, CoveredCellsAreNoLongerUnobserved) {
+  // A corridor row y = 0 free from x = -3 to 20, walls above and below; a 4-ray viewpoint at cell 0.
+  OccupancyGrid grid;
+  for (int x = -3; x <= 20; ++x) {
+    grid.set_cell({x, 0}, CellState::kFree);
+    grid.set_cell({x, 1}, CellState::kOccupied);
+    grid.set_cell({x, -1}, CellState::kOccupied);
+  }
+  grid.set_cell({-4, 0}, CellState::kOccupied);
+  const SemanticIndex cloud;
+  const ViewpointEvaluator eval(four_rays(), 0.1);
+  CameraCoverage cam(4.0, 1.0, 1);
+  // Unseen: +x ray cells 0..20 (21, then unknown 21, 22, 23 up to 0.22 m deep: 3 more), -x ray cells
+  // -1..-3 free and the wall -4 (4), up and down rays the walls (1 each): 21 + 3 + 4 + 2 = 30.
+  EXPECT_EQ(eval.evaluate(grid, &cam, cloud, {0.05, 0.05}).coverage, 30);
+  // Without a camera layer only unknown cells count: 3.
+  EXPECT_EQ(eval.evaluate(grid, nullptr, cloud, {0.05, 0.05}).coverage, 3);
+  // The camera looks along +x from cell 0: cells 0..20 covered (ray stops at unknown 21).
+  cam.update(grid, {0.05, 0.05, 0.0});
+  EXPECT_EQ(eval.evaluate(grid, &cam, cloud, {0.05, 0.05}).coverage, 30 - 21);
+}
+
+}  // namespace
+}  // namespace ssr::planning::ssr_planner

@@ -1,0 +1,96 @@
+#include "ssr/reasoning/cache_file.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "ssr/core/file_io.hpp"
+
+namespace ssr::reasoning {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct CacheFileTest : ::testing::Test {
+  std::filesystem::path path = std::filesystem::temp_directory_path() /
+                               ("ssr_cache_file_test_" + std::to_string(::getpid()) + "_" +
+                                ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".jsonl");
+  FakeClock clock;
+  void SetUp() override { std::filesystem::remove(path); }
+  void TearDown() override { std::filesystem::remove(path); }
+};
+
+TEST_F(CacheFileTest, MissingFileIsEmpty) {
+  CacheFile f(path);
+  const auto c = f.load(clock, 24h);
+  EXPECT_TRUE(c.records.empty());
+  EXPECT_EQ(c.garbage_lines, 0u);
+}
+
+TEST_F(CacheFileTest, AppendedRecordsReloadWithTheirTimestamps) {
+  {
+    CacheFile f(path);
+    f.append({"k1", {{"category", "bed"}}, clock.now()});
+    f.append({"k2", {{"score", 0.5}, {"reason", "r"}}, clock.now() - 1h});
+  }
+  CacheFile f(path);
+  const auto c = f.load(clock, 24h);
+  ASSERT_EQ(c.records.size(), 2u);
+  EXPECT_EQ(c.records[0].key, "k1");
+  EXPECT_EQ(c.records[0].value["category"], "bed");
+  EXPECT_EQ(c.records[1].stored_at, clock.now() - 1h);
+  EXPECT_EQ(c.records[1].value["score"], 0.5);
+}
+
+TEST_F(CacheFileTest, ExpiredRecordsAreDroppedOnLoad) {
+  {
+    CacheFile f(path);
+    f.append({"old", {{"category", "bed"}}, clock.now()});
+  }
+  clock.advance(25h);
+  CacheFile f(path);
+  const auto c = f.load(clock, 24h);
+  EXPECT_TRUE(c.records.empty());
+  EXPECT_EQ(c.expired, 1u);
+}
+
+TEST_F(CacheFileTest, TornLastLineAndGarbageAreSkippedAndCounted) {
+  {
+    CacheFile f(path);
+    f.append({"good", {{"category", "bed"}}, clock.now()});
+  }
+  {
+    std::ofstream out(path, std::ios::app);
+    out << "this is not json\n";
+    out << "{\"key\": 5, \"time_ms\": 1, \"value\": 1}\n";  // wrong types
+    out << "[1, 2]\n";
+    out << "{\"key\": \"torn\", \"time_ms\": 864";        // interrupted write, no newline
+  }
+  CacheFile f(path);
+  const auto c = f.load(clock, 24h);
+  ASSERT_EQ(c.records.size(), 1u);
+  EXPECT_EQ(c.records[0].key, "good");
+  EXPECT_EQ(c.garbage_lines, 4u);
+  EXPECT_TRUE(c.torn_tail);
+  // The next append starts on a fresh line, so it survives the next reload.
+  f.append({"after", {{"category", "sofa"}}, clock.now()});
+  CacheFile again(path);
+  const auto d = again.load(clock, 24h);
+  ASSERT_EQ(d.records.size(), 2u);
+  EXPECT_EQ(d.records[1].key, "after");
+  EXPECT_EQ(d.garbage_lines, 4u);
+  EXPECT_FALSE(d.torn_tail);
+}
+
+TEST_F(CacheFileTest, AppendWithoutLoadAlsoRepairsATornTail) {
+  write_file_atomic(path, "{\"key\": \"x\"");
+  CacheFile f(path);
+  f.append({"k", {{"category", "bed"}}, clock.now()});
+  const auto c = CacheFile(path).load(clock, 24h);
+  ASSERT_EQ(c.records.size(), 1u);
+  EXPECT_EQ(c.garbage_lines, 1u);
+}
+
+}  // namespace
+}  // namespace ssr::reasoning

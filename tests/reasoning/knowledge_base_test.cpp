@@ -1,0 +1,165 @@
+#include "ssr/reasoning/knowledge_base.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "ssr/core/error.hpp"
+
+namespace ssr::reasoning {
+namespace {
+
+using ::testing::HasSubstr;
+
+const char* kRooms = R"(
+about: test rooms, written for this test
+rooms:
+  bedroom: sleeping
+  kitchen: cooking
+)";
+
+std::string load_error(const std::string& objects_yaml) {
+  try {
+    KnowledgeBase::from_files({{"rooms.yaml", kRooms}, {"objects.yaml", objects_yaml}});
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(KnowledgeBase, EmbeddedMeetsTheSizeRequirements) {
+  const auto kb = KnowledgeBase::embedded();
+  EXPECT_GE(kb->rooms().size(), 15u);
+  EXPECT_GE(kb->categories().size(), 80u);
+  for (const auto& c : kb->categories()) {
+    double sum = 0;
+    for (double p : c.room_probability) sum += p;
+    EXPECT_NEAR(sum, 1.0, 1e-9) << c.name;
+  }
+}
+
+TEST(KnowledgeBase, EmbeddedHasEveryBenchmarkGoalCategory) {
+  const auto kb = KnowledgeBase::embedded();
+  // HM3D ObjectNav goals and the MP3D ObjectNav categories (home objects).
+  for (const char* goal : {"chair", "bed", "plant", "toilet", "tv_monitor", "sofa", "table", "picture", "cabinet",
+                           "cushion", "chest_of_drawers", "sink", "stool", "towel", "shower", "bathtub", "counter",
+                           "fireplace", "gym_equipment", "seating", "clothes", "fire_extinguisher", "desk", "keyboard",
+                           "office_chair", "printer", "whiteboard"})
+    EXPECT_TRUE(kb->category_index(goal).has_value()) << goal;
+}
+
+TEST(KnowledgeBase, ResolvesSynonymsPluralsAndSpellings) {
+  const auto kb = KnowledgeBase::embedded();
+  auto name = [&](const char* text) {
+    const auto i = kb->resolve(text);
+    return i ? kb->categories()[*i].name : std::string("<none>");
+  };
+  EXPECT_EQ(name("couch"), "sofa");
+  EXPECT_EQ(name("Couches"), "sofa");
+  EXPECT_EQ(name("TV"), "tv_monitor");
+  EXPECT_EQ(name("television"), "tv_monitor");
+  EXPECT_EQ(name("monitor"), "tv_monitor");
+  EXPECT_EQ(name("screen"), "tv_monitor");
+  EXPECT_EQ(name("potted_plant"), "plant");
+  EXPECT_EQ(name("houseplants"), "plant");
+  EXPECT_EQ(name("cacti"), "plant");
+  EXPECT_EQ(name("fire extinguisher"), "fire_extinguisher");
+  EXPECT_EQ(name("Fire-Extinguishers"), "fire_extinguisher");
+  EXPECT_EQ(name("loo"), "toilet");
+  EXPECT_EQ(name("restroom"), "toilet");
+  EXPECT_EQ(name("shelves"), "shelf");
+  EXPECT_EQ(name("knives"), "cutlery");
+  EXPECT_EQ(name("mice"), "mouse");
+  EXPECT_EQ(name("chest of drawers"), "chest_of_drawers");
+  EXPECT_EQ(name("bookshelves"), "bookshelf");
+  EXPECT_EQ(name("wall"), "<none>");
+}
+
+TEST(KnowledgeBase, MeaninglessLabelsIncludePluralsAndSnakeCase) {
+  const auto kb = KnowledgeBase::embedded();
+  for (const char* m : {"wall", "Walls", "floor", "ceiling", "object", "thing", "unknown", "misc", "background",
+                        "door_frame", "door frame", "window"})
+    EXPECT_TRUE(kb->is_meaningless(m)) << m;
+  for (const char* m : {"chair", "picture frame", "sofa"}) EXPECT_FALSE(kb->is_meaningless(m)) << m;
+}
+
+TEST(KnowledgeBase, CouplingIsSymmetricAndZeroWhenUnlisted) {
+  const auto kb = KnowledgeBase::embedded();
+  const auto bed = *kb->category_index("bed"), pillow = *kb->category_index("pillow");
+  const auto toilet = *kb->category_index("toilet"), stove = *kb->category_index("stove");
+  const auto piano = *kb->category_index("piano");
+  EXPECT_DOUBLE_EQ(kb->coupling(bed, pillow), 1.0);
+  EXPECT_DOUBLE_EQ(kb->coupling(pillow, bed), 1.0);
+  EXPECT_LT(kb->coupling(toilet, stove), 0.0);
+  EXPECT_DOUBLE_EQ(kb->coupling(piano, toilet), 0.0);
+}
+
+TEST(KnowledgeBase, NormalisesDistributionsWithinTolerance) {
+  const auto kb = KnowledgeBase::from_files(
+      {{"rooms.yaml", kRooms},
+       {"objects.yaml", "about: t\nobjects:\n  bed: {rooms: {bedroom: 0.99, kitchen: 0.03}}\n"}});
+  EXPECT_NEAR(kb.categories()[0].room_probability[0], 0.99 / 1.02, 1e-12);
+  EXPECT_NEAR(kb.categories()[0].room_probability[1], 0.03 / 1.02, 1e-12);
+}
+
+TEST(KnowledgeBase, RejectsBadFilesWithClearErrors) {
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedrom: 1.0}}\n"),
+              HasSubstr("objects.yaml:3: objects.bed.rooms.bedrom: unknown room type (did you mean bedroom?)"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 0.5, kitchen: 0.2}}\n"),
+              HasSubstr("objects.bed.rooms: probabilities sum to 0.700"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: -0.5, kitchen: 1.5}}\n"),
+              HasSubstr("probability must be in [0, 1]"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 1}, synonyms: [cot]}\n"
+                         "  crib: {rooms: {bedroom: 1}, synonyms: [Cot]}\n"),
+              HasSubstr("objects.crib.synonyms: \"Cot\" already names bed"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 1}}\n  bed: {rooms: {kitchen: 1}}\n"),
+              HasSubstr("defined twice"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  Bed: {rooms: {bedroom: 1}}\n"), HasSubstr("lower_snake_case"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 1}, synonym: [cot]}\n"),
+              HasSubstr("unknown key `synonym` (did you mean synonyms?)"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {synonyms: [cot]}\n"), HasSubstr("objects.bed.rooms: missing"));
+  EXPECT_THAT(load_error("objects:\n  bed: {rooms: {bedroom: 1}}\n"), HasSubstr("missing `about:`"));
+  EXPECT_THAT(load_error("about: t\nobject:\n  bed: {rooms: {bedroom: 1}}\n"),
+              HasSubstr("unknown key `object` (did you mean objects?)"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 1}}\ncoupling:\n  - [bed, bead, 0.5]\n"),
+              HasSubstr("coupling: unknown category \"bead\" (did you mean bed?)"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 1}}\n  pillow: {rooms: {bedroom: 1}}\n"
+                         "coupling:\n  - [bed, pillow, 0.5]\n  - [pillow, bed, 0.7]\n"),
+              HasSubstr("coupling: pillow-bed: listed twice"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 1}}\n  pillow: {rooms: {bedroom: 1}}\n"
+                         "coupling:\n  - [bed, pillow, 1.5]\n"),
+              HasSubstr("value must be in [-1, 1]"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 1}}\nmeaningless: [Bed]\n"),
+              HasSubstr("meaningless: \"Bed\" is also a name of bed"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 1}}\nintents:\n  bed: [sleep]\n  sofa: [relax]\n"),
+              HasSubstr("intents.sofa: unknown category"));
+  EXPECT_THAT(load_error("about: t\nobjects:\n  bed: {rooms: {bedroom: 1}, synonyms: [cot]}\nintents:\n  bed: [the cot]\n"),
+              HasSubstr("is an object name of bed"));
+}
+
+TEST(KnowledgeBase, LoadsFromADirectory) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ssr_kb_dir_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "a_rooms.yaml") << kRooms;
+  std::ofstream(dir / "b_objects.yaml") << "about: t\nobjects:\n  stove: {rooms: {kitchen: 1}, synonyms: [hob]}\n";
+  std::ofstream(dir / "notes.txt") << "ignored";
+  const auto kb = KnowledgeBase::load_directory(dir);
+  EXPECT_EQ(kb.rooms().size(), 2u);
+  ASSERT_EQ(kb.categories().size(), 1u);
+  EXPECT_EQ(kb.resolve("hobs"), 0u);
+  std::filesystem::remove_all(dir);
+  EXPECT_THROW(KnowledgeBase::load_directory(dir), Error);
+}
+
+TEST(KnowledgeBase, VersionChangesWithContent) {
+  const std::string objects = "about: t\nobjects:\n  bed: {rooms: {bedroom: 1}}\n";
+  const auto a = KnowledgeBase::from_files({{"r", kRooms}, {"o", objects}});
+  const auto b = KnowledgeBase::from_files({{"r", kRooms}, {"o", objects + "  crib: {rooms: {bedroom: 1}}\n"}});
+  EXPECT_NE(a.version(), b.version());
+  EXPECT_EQ(a.version(), KnowledgeBase::from_files({{"r", kRooms}, {"o", objects}}).version());
+}
+
+}  // namespace
+}  // namespace ssr::reasoning
