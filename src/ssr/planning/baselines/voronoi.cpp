@@ -8,6 +8,11 @@
 #include "ssr/core/error.hpp"
 
 namespace ssr::planning {
+namespace {
+
+constexpr double kSameWaypoint = 1e-6;  ///< metres: waypoints closer than this are one
+
+}  // namespace
 
 bool VoronoiOptions::is_valid(std::string* error) const {
   if (!base.is_valid(error) || !skeleton.is_valid(error) || !semantic.is_valid(error)) return false;
@@ -125,9 +130,14 @@ std::optional<ExploreTarget> VoronoiPolicy::choose_target(const Vec2& robot) {
                     "skeleton node: score %.2f (unexplored %.2f, %.1f m, semantic %.2f)",
                     best->score, best->unexplored, best->cost, best->semantic);
       t.reason = reason;
-      if (auto lead_in = field().path_to(grid(), *entry, false)) t.path = std::move(*lead_in);
-      const auto along = skeleton.path(search, best->node);
-      for (std::size_t i = 1; i < along.size(); ++i) t.path.push_back(grid().to_world(along[i]));
+      std::vector<Vec2> joined;
+      if (auto lead_in = field().path_to(grid(), *entry, false)) joined = std::move(*lead_in);
+      for (const auto& c : skeleton.path(search, best->node)) joined.push_back(grid().to_world(c));
+      for (const auto& p : joined) {
+        // The robot may stand on a cell centre and the lead-in ends where the skeleton starts:
+        // repeated waypoints would stall the path follower.
+        if (t.path.empty() || distance(t.path.back(), p) > kSameWaypoint) t.path.push_back(p);
+      }
       target = std::move(t);
     }
   }
