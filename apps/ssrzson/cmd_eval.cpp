@@ -4,6 +4,7 @@
 
 #include "cli_parse.hpp"
 #include "command.hpp"
+#include "ssr/core/file_io.hpp"
 #include "ssr/eval/commands.hpp"
 
 namespace {
@@ -14,6 +15,7 @@ struct Args {
   int jobs = 0;
   std::string shard = "0/1";
   std::string out;
+  std::string html;
   int max_steps = 0;
   std::vector<std::string> set;
 };
@@ -26,6 +28,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--jobs", args->jobs, "worker threads (default: all cores)");
   cmd->add_option("--shard", args->shard, "evaluate slice k/n (0-based), e.g. $SLURM_ARRAY_TASK_ID/8")->capture_default_str();
   cmd->add_option("--out", args->out, "output directory (rerun with the same one to resume)")->required();
+  cmd->add_option("--html", args->html, "write an HTML replay per episode run into DIR/<planner>/<episode>.html");
   cmd->add_option("--max-steps", args->max_steps, "step budget (default 500)");
   cmd->add_option("--set", args->set, "override: section.key=value (robot, lidar, camera, detector, episode, planner, <planner>)");
   cmd->callback([args] {
@@ -36,12 +39,13 @@ void setup(CLI::App& root) {
     c.jobs = args->jobs;
     c.shard = ssr::eval::parse_shard(args->shard);
     c.out = args->out;
+    c.html_dir = args->html;
     if (args->max_steps > 0) c.max_steps = args->max_steps;
     c.overrides = args->set;
     const auto report = ssr::eval::run_eval_command(c);
     std::printf("%zu run, %zu already done (of %zu in shard %s), %.1f s\n\n%s", report.ran, report.skipped_done,
                 report.planned, ssr::eval::to_string(c.shard).c_str(), report.wall_s,
-                ssr::eval::summary_table(report.summaries).c_str());
+                ssr::read_file(std::filesystem::path(c.out) / "summary.md").c_str());
   });
 }
 

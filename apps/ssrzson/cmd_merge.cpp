@@ -4,6 +4,7 @@
 
 #include "command.hpp"
 #include "ssr/eval/commands.hpp"
+#include "ssr/eval/report.hpp"
 
 namespace {
 
@@ -19,9 +20,11 @@ void setup(CLI::App& root) {
   cmd->add_option("--out", args->out, "merged output directory")->required();
   cmd->callback([args] {
     std::vector<std::filesystem::path> inputs(args->inputs.begin(), args->inputs.end());
-    const auto summaries = ssr::eval::merge_runs(inputs, args->out);
+    ssr::eval::merge_runs(inputs, args->out);
+    // Rewrites summary.json/summary.md with bootstrap intervals and draws the plots.
+    const auto report = ssr::eval::regenerate_report(args->out, ssr::eval::ReportOptions{});
     std::printf("merged %zu directories into %s\n\n%s", inputs.size(), args->out.c_str(),
-                ssr::eval::summary_table(summaries).c_str());
+                ssr::eval::report_to_markdown(report).c_str());
   });
 }
 

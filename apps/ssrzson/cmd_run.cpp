@@ -15,6 +15,7 @@ struct Args {
   std::string planner = "frontier";
   std::uint64_t seed = 0;
   std::string out;
+  std::string html;
   int max_steps = 0;
   std::vector<std::string> set;
 };
@@ -28,6 +29,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--planner", args->planner, "planner name (oracle, frontier, random, ssr, ...)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "episode seed (sensor noise, detector, start)")->capture_default_str();
   cmd->add_option("--out", args->out, "directory for trajectory.json and topdown.png");
+  cmd->add_option("--html", args->html, "also write a self-contained HTML replay of the episode to FILE");
   cmd->add_option("--max-steps", args->max_steps, "step budget (default 500)");
   cmd->add_option("--set", args->set, "override: section.key=value (robot, lidar, camera, detector, episode, planner)");
   cmd->callback([args] {
@@ -38,6 +40,7 @@ void setup(CLI::App& root) {
     c.planner = args->planner;
     c.seed = args->seed;
     c.out = args->out;
+    c.html = args->html;
     if (args->max_steps > 0) c.max_steps = args->max_steps;
     c.overrides = args->set;
     std::fputs(ssr::eval::run_run_command(c).c_str(), stdout);

@@ -10,7 +10,7 @@
 
 #include "replay_fixture.hpp"
 #include "ssr/core/file_io.hpp"
-#include "ssr/eval/plots.hpp"
+#include "ssr/eval/png_image.hpp"
 
 namespace ssr::eval {
 namespace {
@@ -100,7 +100,9 @@ TEST(HtmlBrowser, ReplayRendersAndSliderMovesTheRobot) {
   ASSERT_EQ(first.height, final_shot.height);
   EXPECT_GT(ink_pixels(first), kMinInkPixels);
   EXPECT_GT(changed_pixels(first, final_shot), kMinChangedPixels);
-  if (!HasFailure()) fs::remove_all(work);
+  // Kept on failure (and with SSR_KEEP_TEST_OUTPUT set) so the screenshots can be looked at.
+  if (!HasFailure() && !std::getenv("SSR_KEEP_TEST_OUTPUT")) fs::remove_all(work);
+  else std::printf("browser test output kept in %s\n", work.string().c_str());
 }
 
 }  // namespace

@@ -51,8 +51,8 @@ TEST(HtmlReplay, RecorderKeepsEveryKthSnapshotAndTheLast) {
     if (cycle == 4) obs.detections.push_back({"chair", 0.9, {1, 2, 0.5}, 40});
     recorder.on_step(cycle, obs, policy);
   }
-  recorder.finish(7, policy);
-  recorder.finish(7, policy);  // no duplicate
+  recorder.on_end(7, policy);
+  recorder.on_end(7, policy);  // no duplicate
   ASSERT_EQ(recorder.frames().size(), 4u);
   EXPECT_EQ(recorder.frames()[0].cycle, 0);
   EXPECT_EQ(recorder.frames()[1].cycle, 3);
@@ -63,6 +63,15 @@ TEST(HtmlReplay, RecorderKeepsEveryKthSnapshotAndTheLast) {
   EXPECT_EQ(recorder.detections()[0].cycle, 4);
   options.snapshot_every = 0;
   EXPECT_THROW(ReplayRecorder{options}, Error);
+}
+
+TEST(HtmlReplay, ReplayPathIsSafeAndCreatesTheDirectory) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ssr_replay_path_" + std::to_string(::getpid()));
+  const auto p = replay_path(dir, "ssr@no/llm", "house 01-3");
+  EXPECT_EQ(p, dir / "ssr@no_llm" / "house_01-3.html");
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "ssr@no_llm"));
+  EXPECT_EQ(replay_path(dir, "..", "x").parent_path(), dir / "_");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(HtmlReplay, JsonHoldsPathStepsFramesAndCompressedMap) {
@@ -84,6 +93,30 @@ TEST(HtmlReplay, JsonHoldsPathStepsFramesAndCompressedMap) {
   EXPECT_EQ(frame["regions"][0][2], "active");
   EXPECT_DOUBLE_EQ(frame["points"]["viewpoints_final"][0][2].get<double>(), 0.25);
   EXPECT_GT(f.run.positions.size(), 5u);  // the robot moved
+}
+
+TEST(HtmlReplay, RunnerFeedsTheRecorderEveryCycle) {
+  const auto f = testing::make_replay_fixture();
+  const auto& frames = f.recorder.frames();
+  ASSERT_FALSE(frames.empty());
+  const int last_cycle = f.run.steps.back().cycle;
+  EXPECT_EQ(frames.front().cycle, 0);
+  EXPECT_EQ(frames.back().cycle, last_cycle);
+  // Every 5th cycle plus the last one.
+  EXPECT_EQ(static_cast<int>(frames.size()), last_cycle / 5 + 1 + (last_cycle % 5 != 0 ? 1 : 0));
+  for (const auto& frame : frames) EXPECT_GT(frame.snapshot.map.width, 0) << frame.cycle;  // frontier maps
+  // The map grows: more known cells at the end than at the start.
+  auto known = [](const planning::MapSnapshot& m) {
+    int n = 0;
+    for (auto c : m.cells) n += c != 0;
+    return n;
+  };
+  EXPECT_GT(known(frames.back().snapshot.map), known(frames.front().snapshot.map));
+  int detections = 0;
+  for (const auto& s : f.run.steps) detections += s.detections;
+  int recorded = 0;
+  for (const auto& d : f.recorder.detections()) recorded += static_cast<int>(d.detections.size());
+  EXPECT_EQ(recorded, detections);
 }
 
 TEST(HtmlReplay, PageIsSelfContainedAndScriptSafe) {

@@ -1,4 +1,5 @@
 #include "ssr/eval/plots.hpp"
+#include "ssr/eval/png_image.hpp"
 
 #include <gtest/gtest.h>
 

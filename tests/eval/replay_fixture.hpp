@@ -30,9 +30,7 @@ inline ReplayFixture make_replay_fixture(int max_steps = 60) {
   options.record_steps = true;
   static auto reasoner = reasoning::make_reasoner();
   const PlannerSpec spec{"frontier", YAML::Node(), reasoner};
-  f.run = run_episode(*f.truth, f.episode, spec, options);
-  // Until the runner records per-step views, the final snapshot stands for the last step.
-  f.recorder.add_frame({static_cast<int>(f.run.positions.size()) - 1, f.run.final_snapshot});
+  f.run = run_episode(*f.truth, f.episode, spec, options, &f.recorder);
   return f;
 }
 

@@ -6,6 +6,8 @@
 #include "ssr/core/error.hpp"
 #include "ssr/core/file_io.hpp"
 #include "ssr/eval/episode_output.hpp"
+#include "ssr/eval/html_replay.hpp"
+#include "ssr/eval/report.hpp"
 #include "ssr/planning/policy.hpp"
 #include "ssr/sim/house_generator.hpp"
 
@@ -119,8 +121,13 @@ std::string run_run_command(const RunCommand& command) {
   episode.geodesic_distance = field->distance(episode.start.position());
 
   PlannerSpec spec{command.planner, overrides.planner_config(command.planner), reasoner};
-  const auto run = run_episode(truth, episode, spec, options);
+  ReplayRecorder recorder;
+  const auto run = run_episode(truth, episode, spec, options, command.html.empty() ? nullptr : &recorder);
   std::string text = format_outcome(run);
+  if (!command.html.empty()) {
+    write_html_replay(command.html, truth.scene(), episode, run, recorder);
+    text += "wrote " + command.html.string() + "\n";
+  }
   if (!command.out.empty()) {
     write_file_atomic(command.out / "trajectory.json", trajectory_to_json(episode, run));
     write_topdown_png(truth, episode, run, command.out / "topdown.png");
@@ -134,7 +141,7 @@ HarnessReport run_eval_command(const EvalCommand& command) {
   const auto episodes = read_episodes(command.episodes);
   if (episodes.empty()) throw Error("eval: " + command.episodes.string() + " holds no episodes");
   const auto overrides = Overrides::parse(command.overrides);
-  const auto options = run_options_from(overrides, command.max_steps, false);
+  const auto options = run_options_from(overrides, command.max_steps, !command.html_dir.empty());
   // Fail fast on an unknown planner or a bad planner config, before any episode runs.
   auto reasoner = default_reasoner();
   std::map<std::string, PlannerSpec> specs;
@@ -162,9 +169,15 @@ HarnessReport run_eval_command(const EvalCommand& command) {
   const auto episodes_file = command.episodes;
   auto run = [&](const Episode& e, const std::string& planner) {
     const auto truth = cache.get(resolve_scene_path(e, episodes_file));
-    return run_episode(*truth, e, specs.at(planner), options).result;
+    if (command.html_dir.empty()) return run_episode(*truth, e, specs.at(planner), options).result;
+    ReplayRecorder recorder;
+    const auto episode_run = run_episode(*truth, e, specs.at(planner), options, &recorder);
+    write_html_replay(replay_path(command.html_dir, planner, e.id), truth->scene(), e, episode_run, recorder);
+    return episode_run.result;
   };
-  return run_harness(episodes, settings, harness, run);
+  auto report = run_harness(episodes, settings, harness, run);
+  regenerate_report(command.out, ReportOptions{});
+  return report;
 }
 
 std::string summary_table(const std::vector<PlannerSummary>& summaries) { return summary_to_markdown(summaries); }

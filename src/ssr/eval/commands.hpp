@@ -31,6 +31,7 @@ struct RunCommand {
   std::string planner = "frontier";
   std::uint64_t seed = 0;
   std::filesystem::path out;      ///< empty: write nothing
+  std::filesystem::path html;     ///< non-empty: also write an HTML replay of the episode here
   std::optional<int> max_steps;
   std::vector<std::string> overrides;
 };
@@ -43,10 +44,12 @@ struct EvalCommand {
   int jobs = 0;
   ShardSpec shard;
   std::filesystem::path out;
+  std::filesystem::path html_dir;  ///< non-empty: an HTML replay per episode run, html_dir/<planner>/<id>.html
   std::vector<std::string> overrides;
   std::optional<int> max_steps;
 };
-/// Runs the harness with the real runner; returns the report.
+/// Runs the harness with the real runner, then rewrites DIR's summary.json/summary.md and plots
+/// with bootstrap intervals (report.hpp); returns the harness report.
 HarnessReport run_eval_command(const EvalCommand& command);
 /// summary.md text, for printing after eval/merge.
 std::string summary_table(const std::vector<PlannerSummary>& summaries);

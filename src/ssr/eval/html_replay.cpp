@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cmath>
 
 #include "ssr/core/error.hpp"
@@ -81,12 +82,28 @@ void ReplayRecorder::on_step(int cycle, const Observation& observation, const pl
   if (cycle % options_.snapshot_every == 0) frames_.push_back({cycle, policy.snapshot()});
 }
 
-void ReplayRecorder::finish(int last_cycle, const planning::Policy& policy) {
+void ReplayRecorder::on_end(int last_cycle, const planning::Policy& policy) {
   if (!frames_.empty() && frames_.back().cycle == last_cycle) return;
   frames_.push_back({last_cycle, policy.snapshot()});
 }
 
 void ReplayRecorder::add_frame(ReplayFrame frame) { frames_.push_back(std::move(frame)); }
+
+std::filesystem::path replay_path(const std::filesystem::path& dir, const std::string& planner,
+                                  const std::string& episode_id) {
+  auto safe = [](std::string s) {
+    for (auto& c : s) {
+      const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '@' || c == '-';
+      if (!ok) c = '_';
+    }
+    return s.empty() || s == "." || s == ".." ? std::string("_") : s;
+  };
+  const auto sub = dir / safe(planner);
+  std::error_code ec;
+  std::filesystem::create_directories(sub, ec);  // several workers may race to create it
+  if (!std::filesystem::is_directory(sub)) throw Error("html replay: cannot create directory " + sub.string());
+  return sub / (safe(episode_id) + ".html");
+}
 
 std::vector<int> run_length_encode(const std::vector<std::uint8_t>& cells) {
   std::vector<int> runs;

@@ -42,13 +42,14 @@ struct ReplayDetections {
   std::vector<Detection> detections;
 };
 
-class ReplayRecorder {
+/// Pass to run_episode() as its StepObserver.
+class ReplayRecorder : public StepObserver {
  public:
   explicit ReplayRecorder(ReplayOptions options = {});
   /// Called by the runner after Policy::step at every cycle.
-  void on_step(int cycle, const Observation& observation, const planning::Policy& policy);
+  void on_step(int cycle, const Observation& observation, const planning::Policy& policy) override;
   /// Called once after the episode ends so the last cycle's view is always present.
-  void finish(int last_cycle, const planning::Policy& policy);
+  void on_end(int last_cycle, const planning::Policy& policy) override;
   void add_frame(ReplayFrame frame);  ///< for callers that build frames themselves (tests)
   const std::vector<ReplayFrame>& frames() const { return frames_; }
   const std::vector<ReplayDetections>& detections() const { return detections_; }
@@ -72,6 +73,11 @@ std::string html_replay(const sim::Scene& scene, const Episode& episode, const E
 /// Writes html_replay() atomically.
 void write_html_replay(const std::filesystem::path& path, const sim::Scene& scene, const Episode& episode,
                        const EpisodeRun& run, const ReplayRecorder& recorder);
+
+/// Where `eval --html DIR` puts a replay: DIR/<planner>/<episode id>.html, characters other than
+/// letters, digits and ._@- replaced by '_'. Creates the planner directory.
+std::filesystem::path replay_path(const std::filesystem::path& dir, const std::string& planner,
+                                  const std::string& episode_id);
 
 /// The page template (html_replay_page.cpp); "/*SSR_REPLAY_DATA*/" marks where the JSON goes.
 const std::string& replay_page_template();

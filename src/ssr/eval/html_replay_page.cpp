@@ -32,7 +32,7 @@ table { border-collapse: collapse; } td { padding: 1px 6px; }
   <option value="16">16x</option></select></label>
 </div>
 <div id="top">
-  <canvas id="plan" width="900" height="700"></canvas>
+  <canvas id="plan" width="1000" height="900"></canvas>
   <div id="side">
     <h2>Planner at this step</h2>
     <table id="info"></table>
@@ -40,6 +40,15 @@ table { border-collapse: collapse; } td { padding: 1px 6px; }
     <div id="reason"></div>
     <h2>Layers</h2>
     <div id="layers"></div>
+    <h2>Legend</h2>
+    <div class="legend">
+      <span style="background:#1f77b4"></span>robot path &nbsp; <span style="background:#e67e22"></span>commanded path<br>
+      <span style="background:#27ae60"></span>start &nbsp; <span style="background:#e74c3c"></span>goal objects / goal detections<br>
+      <span style="background:#f1c40f"></span>other detections (large: this step)<br>
+      <span style="background:rgba(127,179,213,0.6)"></span>mapped free &nbsp; <span style="background:#34495e"></span>mapped occupied<br>
+      regions: <span style="border:2px solid #27ae60"></span>active <span style="border:2px solid #95a5a6"></span>inactive
+      <span style="border:2px solid #c0392b"></span>worthless &nbsp; <span style="background:#8e44ad"></span>tour
+    </div>
     <div id="status">loading</div>
   </div>
 </div>
@@ -72,6 +81,7 @@ positions.forEach(grow);
 const MARGIN_M = 0.5;
 minX -= MARGIN_M; minY -= MARGIN_M; maxX += MARGIN_M; maxY += MARGIN_M;
 const scale = Math.min(canvas.width / (maxX - minX), canvas.height / (maxY - minY));
+canvas.width = Math.ceil((maxX - minX) * scale);
 canvas.height = Math.ceil((maxY - minY) * scale);
 function px(p) { return [(p[0] - minX) * scale, (maxY - p[1]) * scale]; }
 

@@ -47,14 +47,4 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
                                                const std::vector<EpisodeResult>& results,
                                                const PlotOptions& options = {});
 
-/// A decoded PNG as 0xAARRGGBB pixels (premultiplied, cairo's layout), for tests and checks.
-struct RasterImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint32_t> pixels;  ///< row-major
-  std::uint32_t at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
-};
-RasterImage decode_png(const std::string& png_bytes);
-RasterImage read_png(const std::filesystem::path& path);
-
 }  // namespace ssr::eval

@@ -99,7 +99,7 @@ std::string parse_goal_category(reasoning::Reasoner& reasoner, const std::string
 }
 
 EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const PlannerSpec& planner,
-                       const RunOptions& options) {
+                       const RunOptions& options, StepObserver* observer) {
   std::string error;
   if (!options.is_valid(&error)) throw Error("run options: " + error);
   const auto wall_start = std::chrono::steady_clock::now();
@@ -145,7 +145,9 @@ EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const Pl
     sim::Lidar lidar(options.lidar, Rng::mix(episode.seed, kLidarStream));
     sim::DepthCamera camera(options.camera, Rng::mix(episode.seed, kCameraStream));
     sim::Detector detector(truth.scene(), options.detector, Rng::mix(episode.seed, kDetectorStream));
+    int last_cycle = 0;
     for (int cycle = 0;; ++cycle) {
+      last_cycle = cycle;
       Observation obs;
       obs.time = cycle * options.step_period_s;
       obs.pose = robot.pose();
@@ -156,6 +158,7 @@ EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const Pl
       const Command command = policy->step(obs);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       trajectory.planning_ms.push_back(ms);
+      if (observer) observer->on_step(cycle, obs, *policy);
       r.stop_reason = command.reason;
       StepRecord record;
       if (options.record_steps) {
@@ -184,6 +187,7 @@ EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const Pl
       if (options.record_steps) run.steps.push_back(record);
       trajectory.positions.push_back(robot.pose().position());
     }
+    if (observer) observer->on_end(last_cycle, *policy);
     run.final_snapshot = policy->snapshot();
     for (const auto& [name, value] : policy->stats().counters) r.counters[name] = value;
   }

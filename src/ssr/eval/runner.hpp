@@ -78,9 +78,20 @@ struct EpisodeRun {
   planning::PlannerSnapshot final_snapshot;  ///< the planner's view at the end
 };
 
+/// Watches an episode cycle by cycle; HTML replays record the planner's view through it.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  /// After Policy::step of `cycle` (outside the timed call), with what the robot sensed.
+  virtual void on_step(int cycle, const Observation& observation, const planning::Policy& policy) = 0;
+  /// Once after the last cycle (not called on a parse error: the planner never ran).
+  virtual void on_end(int last_cycle, const planning::Policy& policy) = 0;
+};
+
 /// Runs one episode. Throws ssr::Error on bad input (unknown planner, non-navigable start).
+/// `observer` (optional) sees every cycle.
 EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const PlannerSpec& planner,
-                       const RunOptions& options);
+                       const RunOptions& options, StepObserver* observer = nullptr);
 
 /// Parses an instruction with the reasoner; "" when it names no known object.
 std::string parse_goal_category(reasoning::Reasoner& reasoner, const std::string& instruction);

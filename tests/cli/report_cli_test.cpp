@@ -1,0 +1,74 @@
+// `ssrzson report DIR` end to end: regenerates the files, exit code 2 with a clear message on bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "ssr/core/file_io.hpp"
+#include "eval/report_fixtures.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun run_cli(const std::string& args) {
+  const std::string command = std::string(SSR_CLI_PATH).append(" ").append(args).append(" 2>&1");
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+ssr::eval::EpisodeResult result(const std::string& planner, int episode, bool success) {
+  return ssr::eval::testing::make_result(planner, ssr::eval::testing::episode_name(episode), success,
+                                         success ? 0.9 : 0.0, "chair", 1.0 + episode);
+}
+
+TEST(ReportCli, RegeneratesSummaryAndPlots) {
+  const fs::path dir = fs::temp_directory_path() / std::string("ssr_report_cli_").append(std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string lines;
+  for (int i = 0; i < 12; ++i) {
+    lines += ssr::eval::result_to_json_line(result("ssr", i, i < 9)) + "\n";
+    lines += ssr::eval::result_to_json_line(result("random", i, i < 3)) + "\n";
+  }
+  ssr::write_file_atomic(dir / "episodes.jsonl", lines);
+  const auto run = run_cli(std::string("report ").append(dir.string()).append(" --bootstrap 300 --seed 4"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("| ssr | 12 | 75.0 ["), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("| random | 12 | +50.0 ["), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("ssr better (CI excludes 0)"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("300 resamples"), std::string::npos);
+  for (const char* f : {"summary.md", "summary.json", "sr_spl.png", "success_vs_distance.png", "per_category_sr.png"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ReportCli, MissingOrCorruptInputExitsWithTwo) {
+  const fs::path dir = fs::temp_directory_path() / std::string("ssr_report_cli_bad_").append(std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto run = run_cli(std::string("report ").append(dir.string()));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("episodes.jsonl not found"), std::string::npos) << run.output;
+  ssr::write_file_atomic(dir / "episodes.jsonl", "garbage\n{}\n");
+  run = run_cli(std::string("report ").append(dir.string()));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("episodes.jsonl:1: malformed result line"), std::string::npos) << run.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
