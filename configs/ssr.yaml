@@ -19,7 +19,8 @@ lambda2: 0.2                 # λ2: weight of S_sem-density (normalised to [0, 1
 sensor_range: 4.0            # range of the 2D visibility rays that count S_cov = N_unobserved(v) [m]
 coverage_rays: 120           # number of rays cast around each viewpoint for S_cov
 unknown_depth: 1.0           # a ray counts unknown cells for at most this far into unknown space [m]
-min_coverage_cells: 3        # a viewpoint that sees fewer unobserved cells than this has no exploration value
+min_coverage_cells: 40       # a viewpoint that sees fewer unobserved cells than this has no exploration value
+camera_coverage: off         # known cells that still count as unobserved: off (none), surfaces (occupied cells the camera has not seen), cells (all the camera has not seen)
 semantic_radius: 1.5         # r: radius of the (infinitely tall) semantic-density cylinder [m]
 effective_relevance: 0.2     # semantic points with relevance >= this count in S_sem-density ("effective")
 semantic_saturation: 8.0     # S_sem-density normaliser: this many effective semantic points score 1
@@ -35,6 +36,7 @@ viewpoint_reached: 0.5       # a viewpoint this close to the robot counts as vis
 waypoint_reached: 0.3        # an intermediate waypoint this close to the robot is dropped [m]
 global_max_distance: 60.0    # path-distance bound of the robot's distance field (global paths) [m]
 stuck_cycles: 20             # no progress to a goal (or no motion at all) for this many cycles: give the goal up
+commit_to_goal: true         # keep the current viewpoint / region goal until reached or no longer worth it
 
 # --- region level (§III-C) ---
 subregion_size: 4.0          # side of one square sub-region C_i [m]
@@ -43,6 +45,7 @@ phase_one_threshold: 0.8     # phase one: a point inside the region's circumcirc
 activation_threshold: 0.05   # S̄_C above this activates C_i (joins the to-explore list)
 region_semantic_weight: 1.0  # weight of the region semantic score in S̄_C = Σ S_viewpoint + w·S̄_v (paper: 1)
 region_switch_margin: 0.2    # hysteresis: switch target region only if another scores this fraction higher
+region_distance_scale: 8.0   # d0 [m]: regions are visited greedily by S̄_C·d0/(d0+d), d = path distance (0 = by S̄_C alone)
 global_samples_per_region: 4 # viewpoints sampled per region outside the local horizon (TARE's global layer)
 global_regions_per_cycle: 8  # regions outside the horizon re-scored per cycle (round robin)
 
@@ -58,7 +61,8 @@ heading_min_displacement: 0.05  # heading h_t from the last two positions; below
 
 # --- goal confirmation and approach ---
 confirm_confidence: 0.5      # c_min: a target detection counts if its confidence is at least this
-confirm_sightings: 3         # k: confident sightings (cycles) of one object needed to confirm it
+confirm_sightings: 2         # k: confident sightings (cycles) of one object needed to confirm it (the baselines' rule)
+verify_distance: 8.0         # an unconfirmed sighting within this path distance [m] is checked before exploring on
 confirm_cluster_radius: 1.0  # sightings within this distance are the same object [m]
 approach_distance: 0.8       # go to a traversable cell within this distance of the object [m] (success: 1.0)
 stop_distance: 0.8           # stop once within this distance of the object [m]

@@ -131,7 +131,13 @@ TEST(SsrPolicy, HeadsForTheOnlyExit) {
 TEST(SsrPolicy, ApproachesAConfirmedTargetAndStopsNearIt) {
   MiniWorld world = room_with_exit();
   world.target = Vec3{-2.0, -2.2, 0.4};
-  auto policy = make_policy("ssr", PolicyContext{});
+  // The lidar maps this empty room whole from the start, so only camera coverage makes the robot
+  // look around it (with camera_coverage=off it leaves through the door: nothing unknown inside).
+  YAML::Node config;
+  apply_override(config, "camera_coverage=surfaces");
+  PolicyContext ctx;
+  ctx.config = config;
+  auto policy = make_policy("ssr", ctx);
   policy->reset({"toilet", "I need a toilet"});
   const RunResult r = simulate(*policy, world, {1.5, 1.5, M_PI}, 300);
   ASSERT_TRUE(r.stopped) << r.reason;
@@ -174,7 +180,7 @@ TEST(SsrPolicy, SnapshotHasTheFigureFiveLayers) {
   world.target = Vec3{-2.0, -2.2, 0.4};
   auto policy = make_policy("ssr", PolicyContext{});
   policy->reset({"toilet", "I need a toilet"});
-  simulate(*policy, world, {-1.0, -1.0, -2.0}, 3);
+  simulate(*policy, world, {-1.0, -1.0, 1.0}, 3);  // facing away from the target: exploring
   const PlannerSnapshot s = policy->snapshot();
   for (const char* layer : {"viewpoints_sampled", "viewpoints_weighted", "viewpoints_final", "semantic_points"}) {
     EXPECT_TRUE(s.points.count(layer)) << layer;
@@ -196,6 +202,65 @@ TEST(SsrPolicy, SameSeedSameCommands) {
   const RunResult rb = simulate(*b, world, {-1.5, 0.5, 0.0}, 30);
   EXPECT_EQ(ra.final_pose, rb.final_pose);
   EXPECT_EQ(ra.reason, rb.reason);
+}
+
+// The goal each command drives to (the path's last waypoint), over `steps` cycles from `start`.
+std::vector<Vec2> goals_over(Policy& policy, const MiniWorld& world, Pose2 pose, int steps) {
+  std::vector<Vec2> goals;
+  for (int k = 0; k < steps; ++k) {
+    const Command c = policy.step(world.observe(0.5 * k, pose));
+    if (c.stop) break;
+    if (!c.path.empty()) goals.push_back(c.path.back());
+    pose = drive(pose, c.path);
+  }
+  return goals;
+}
+
+int goal_changes(const std::vector<Vec2>& goals) {
+  int n = 0;
+  for (std::size_t k = 1; k < goals.size(); ++k) n += distance(goals[k], goals[k - 1]) > 0.3 ? 1 : 0;
+  return n;
+}
+
+TEST(SsrPolicy, CommitmentKeepsTheExplorationGoal) {
+  const MiniWorld world = room_with_exit();
+  auto run = [&](const char* commit) {
+    YAML::Node config;
+    apply_override(config, std::string("commit_to_goal=") + commit);
+    PolicyContext ctx;
+    ctx.config = config;
+    auto policy = make_policy("tare", ctx);
+    policy->reset({"toilet", "find a toilet"});
+    const auto goals = goals_over(*policy, world, {-1.5, 0.5, 0.0}, 30);
+    return std::make_pair(goal_changes(goals), policy->stats().counters["goals_kept"]);
+  };
+  const auto [kept_changes, kept] = run("true");
+  const auto [free_changes, free_kept] = run("false");
+  EXPECT_GT(kept, 10);
+  EXPECT_EQ(free_kept, 0);
+  // Fresh random samples every cycle move the goal almost every cycle without commitment.
+  EXPECT_LT(kept_changes, free_changes);
+  EXPECT_LE(kept_changes, 8);
+}
+
+TEST(SsrPolicy, VerifiesASingleSightingThenRejectsItOnArrival) {
+  // One confident "toilet" detection 2 m ahead at cycle 0 and never again (a false positive).
+  const MiniWorld world = room_with_exit();
+  auto policy = make_policy("ssr", PolicyContext{});
+  policy->reset({"toilet", "find a toilet"});
+  Pose2 pose{-1.5, 0.5, 0.0};
+  Observation first = world.observe(0.0, pose);
+  first.detections.push_back({"toilet", 0.9, {0.5, 0.5, 0.4}, 400});
+  Command c = policy->step(first);
+  EXPECT_EQ(c.reason.rfind("verify: toilet sighted 1x", 0), 0u) << c.reason;
+  ASSERT_FALSE(c.path.empty());
+  EXPECT_LE(distance(c.path.back(), {0.5, 0.5}), 0.8);
+  for (int k = 1; k < 40 && policy->stats().counters["candidates_rejected"] == 0; ++k) {
+    pose = drive(pose, c.path);
+    c = policy->step(world.observe(0.5 * k, pose));
+  }
+  EXPECT_EQ(policy->stats().counters["candidates_rejected"], 1);
+  EXPECT_EQ(c.reason.find("verify"), std::string::npos) << c.reason;  // exploring again
 }
 
 }  // namespace

@@ -84,17 +84,29 @@ TEST(SsrRegions, ActivationThresholdAndGreedyDescendingOrder) {
       {{2, 0}, 0.04, 0.04, 1.0, RegionState::kInactive},  // below the threshold 0.05
       {{3, 0}, 0.30, 0.30, 2.0, RegionState::kInactive},  // ties with (0,0), nearer
       {{4, 0}, 0.80, 0.20, 1.0, RegionState::kInactive},  // worthless below
-      {{5, 0}, 0.60, 0.00, 1.0, RegionState::kInactive},  // semantic only, never entered: kept
-      {{6, 0}, 0.70, 0.00, 1.0, RegionState::kInactive},  // semantic only but already entered: dropped
+      {{5, 0}, 0.60, 0.00, 1.0, RegionState::kInactive},  // semantic only, never entered: nothing to see, dropped
+      {{6, 0}, 0.70, 0.00, 1.0, RegionState::kInactive},  // semantic only, entered: dropped
+      {{7, 0}, 0.50, 0.05, 1.0, RegionState::kActive},    // mostly semantic, a little left to see: kept
   };
   g.at({4, 0}).state = RegionState::kWorthless;
   g.at({6, 0}).visits = 1;
   const auto list = to_explore_list(cands, 0.05, g);
   ASSERT_EQ(list.size(), 4u);
   EXPECT_EQ(list[0].index, (RegionIndex{1, 0}));
-  EXPECT_EQ(list[1].index, (RegionIndex{5, 0}));
+  EXPECT_EQ(list[1].index, (RegionIndex{7, 0}));
   EXPECT_EQ(list[2].index, (RegionIndex{3, 0}));  // tie broken by distance
   EXPECT_EQ(list[3].index, (RegionIndex{0, 0}));
+}
+
+TEST(SsrRegions, DistanceDiscountOfTheVisitingOrder) {
+  // d0 = 8 m: 0.6 at 8 m -> 0.6 * 8 / 16 = 0.3; 0.6 at 0 m -> 0.6; 0.9 at 24 m -> 0.9 * 8 / 32 = 0.225.
+  EXPECT_DOUBLE_EQ(discounted_score(0.6, 8.0, 8.0), 0.3);
+  EXPECT_DOUBLE_EQ(discounted_score(0.6, 0.0, 8.0), 0.6);
+  EXPECT_DOUBLE_EQ(discounted_score(0.9, 24.0, 8.0), 0.225);
+  // d0 = 0 switches the discount off (the paper's descending S̄_C).
+  EXPECT_DOUBLE_EQ(discounted_score(0.9, 24.0, 0.0), 0.9);
+  // So a near region of 0.4 beats a far one of 0.9 at d0 = 8 (0.4 * 8 / 9 = 0.356 > 0.225).
+  EXPECT_GT(discounted_score(0.4, 1.0, 8.0), discounted_score(0.9, 24.0, 8.0));
 }
 
 }  // namespace

@@ -187,5 +187,35 @@ TEST(SsrCameraCoverage, CoveredCellsAreNoLongerUnobserved) {
   EXPECT_EQ(eval.evaluate(grid, &cam, cloud, {0.05, 0.05}).coverage, 30 - 21);
 }
 
+TEST(SsrViewpoints, CameraCoverageModesChooseWhichKnownCellsCount) {
+  // The grid of CoverageCountsUnknownCellsUntilWallsAndDepth, with a camera layer that has seen
+  // nothing. All-unknown normaliser of the 4 rays (0.22 m deep from the cell centre): cells 0, ±1,
+  // ±2 on both axes = 9.
+  OccupancyGrid grid;
+  for (int y = -9; y <= 9; ++y)
+    for (int x = -9; x <= 9; ++x) grid.set_cell({x, y}, CellState::kFree);
+  for (int k = -9; k <= 9; ++k) {
+    grid.set_cell({-5, k}, CellState::kOccupied);
+    grid.set_cell({k, -5}, CellState::kOccupied);
+  }
+  const SemanticIndex cloud;
+  const CameraCoverage cam(4.0, 1.0, 1);
+  ViewpointParams p = four_rays();
+  p.camera_mode = CameraCoverageMode::kSurfaces;
+  const ViewpointEvaluator surfaces(p, 0.1);
+  EXPECT_EQ(surfaces.max_coverage(), 9);
+  // 6 unknown cells (+x, +y) and the two wall cells (-5, 0), (0, -5) the camera has not seen.
+  const Viewpoint vs = surfaces.evaluate(grid, &cam, cloud, {0.05, 0.05});
+  EXPECT_EQ(vs.coverage, 8);
+  EXPECT_DOUBLE_EQ(vs.coverage_term, 8.0 / 9.0);
+  p.camera_mode = CameraCoverageMode::kOff;
+  const ViewpointEvaluator off(p, 0.1);
+  EXPECT_EQ(off.max_coverage(), 9);
+  EXPECT_EQ(off.evaluate(grid, &cam, cloud, {0.05, 0.05}).coverage, 6);  // unknown cells only
+  // kCells also counts the 4 × 4 free cells before the walls and the 4 × 9 free cells before the unknown.
+  p.camera_mode = CameraCoverageMode::kCells;
+  EXPECT_EQ(ViewpointEvaluator(p, 0.1).evaluate(grid, &cam, cloud, {0.05, 0.05}).coverage, 6 + 2 + 1 + 2 * 4 + 2 * 9);
+}
+
 }  // namespace
 }  // namespace ssr::planning::ssr_planner

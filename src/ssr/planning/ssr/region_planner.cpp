@@ -106,28 +106,30 @@ void RegionPlanner::update(const mapping::OccupancyGrid& grid, const mapping::Su
   list_ = to_explore_list(std::move(candidates), options_.activation_threshold, regions);
 }
 
-bool RegionPlanner::reachable_anchor(const mapping::RegionIndex& r, const mapping::DistanceField& field,
-                                     const mapping::OccupancyGrid& grid) const {
+std::optional<double> RegionPlanner::anchor_distance(const mapping::RegionIndex& r, const mapping::DistanceField& field,
+                                                    const mapping::OccupancyGrid& grid) const {
   const RegionRecord* rec = record(r);
-  if (!rec || !rec->anchor) return false;
-  return field.distance(grid.to_index(*rec->anchor)).has_value();
+  if (!rec || !rec->anchor) return std::nullopt;
+  return field.distance(grid.to_index(*rec->anchor));
 }
 
 std::optional<mapping::RegionIndex> RegionPlanner::choose_target(const mapping::DistanceField& field,
                                                                  const mapping::OccupancyGrid& grid) {
-  const RegionCandidate* best = nullptr;
-  const RegionCandidate* previous = nullptr;
+  std::optional<mapping::RegionIndex> best;
+  double best_utility = 0, previous_utility = -1;
   for (const auto& c : list_) {
-    if (!reachable_anchor(c.index, field, grid)) continue;
-    if (!best) best = &c;
-    if (target_ && c.index == *target_) previous = &c;
+    const auto d = anchor_distance(c.index, field, grid);
+    if (!d) continue;
+    const double utility = discounted_score(c.score, *d, options_.region_distance_scale);
+    if (!best || utility > best_utility) best = c.index, best_utility = utility;
+    if (target_ && c.index == *target_) previous_utility = utility;
   }
   if (!best) {
     target_.reset();
     return std::nullopt;
   }
-  if (previous && previous->score * (1.0 + options_.region_switch_margin) >= best->score) return target_;
-  target_ = best->index;
+  if (previous_utility >= 0 && previous_utility * (1.0 + options_.region_switch_margin) >= best_utility) return target_;
+  target_ = best;
   return target_;
 }
 

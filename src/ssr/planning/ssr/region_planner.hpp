@@ -41,8 +41,9 @@ class RegionPlanner {
               const SemanticIndex& cloud, const ViewpointEvaluator& evaluator, const ViewpointSet& local,
               const Box2& horizon, const Vec2& robot, Rng& rng, std::int64_t cycle);
 
-  /// The best region of the to-explore list with an anchor the robot can reach (`field` from the
-  /// robot), keeping the previous target unless another scores region_switch_margin more.
+  /// The region of the to-explore list with the best discounted_score() of its reachable anchor
+  /// (`field` from the robot), keeping the previous target unless another beats it by
+  /// region_switch_margin.
   std::optional<mapping::RegionIndex> choose_target(const mapping::DistanceField& field,
                                                     const mapping::OccupancyGrid& grid);
 
@@ -54,8 +55,9 @@ class RegionPlanner {
   std::int64_t global_evaluations() const { return global_evaluations_; }
 
  private:
-  bool reachable_anchor(const mapping::RegionIndex& r, const mapping::DistanceField& field,
-                        const mapping::OccupancyGrid& grid) const;
+  /// Path distance from the robot to the region's anchor; nullopt without a reachable anchor.
+  std::optional<double> anchor_distance(const mapping::RegionIndex& r, const mapping::DistanceField& field,
+                                        const mapping::OccupancyGrid& grid) const;
 
   SsrOptions options_;
   std::unordered_map<mapping::RegionIndex, RegionRecord, mapping::RegionIndexHash> records_;

@@ -53,6 +53,11 @@ double region_viewpoint_term(const std::vector<double>& screened_scores, int sam
   return sum / samples_drawn;
 }
 
+double discounted_score(double score, double path_distance, double distance_scale) {
+  if (!(distance_scale > 0)) return score;
+  return score * distance_scale / (distance_scale + std::max(0.0, path_distance));
+}
+
 std::vector<RegionCandidate> to_explore_list(std::vector<RegionCandidate> candidates, double activation_threshold,
                                              const mapping::SubregionGrid& grid) {
   std::vector<RegionCandidate> out;
@@ -61,9 +66,7 @@ std::vector<RegionCandidate> to_explore_list(std::vector<RegionCandidate> candid
     c.state = state;
     if (state == mapping::RegionState::kWorthless) continue;
     if (!(c.score > activation_threshold)) continue;
-    const auto* region = grid.find(c.index);
-    const bool entered = region && region->visits > 0;
-    if (c.viewpoint_term <= 0.0 && entered) continue;  // visited, nothing left to see from inside
+    if (c.viewpoint_term <= 0.0) continue;  // nothing left to see there
     out.push_back(c);
   }
   std::sort(out.begin(), out.end(), [](const RegionCandidate& a, const RegionCandidate& b) {

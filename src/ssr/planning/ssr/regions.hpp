@@ -39,6 +39,13 @@ RegionSemantic region_semantic_score(const SemanticIndex& cloud, const mapping::
 /// by the global pass compare fairly). 0 when nothing was sampled.
 double region_viewpoint_term(const std::vector<double>& screened_scores, int samples_drawn);
 
+/// The visiting order's utility of a region with score S̄_C whose anchor is `path_distance` metres
+/// away: S̄_C · d0 / (d0 + d) with d0 = `distance_scale` (0 = the paper's pure descending S̄_C).
+/// Ordering by S̄_C alone sends the robot across the house past unexplored rooms next to it; TARE
+/// orders regions by a global tour for the same reason. With d0 = 8 m a region 8 m away must score
+/// twice as high as one next to the robot to be chosen first.
+double discounted_score(double score, double path_distance, double distance_scale);
+
 /// S̄_C = viewpoint term + region semantic score.
 inline double region_score(double viewpoint_term, double semantic) { return viewpoint_term + semantic; }
 
@@ -50,9 +57,10 @@ struct RegionCandidate {
   mapping::RegionState state = mapping::RegionState::kInactive;
 };
 
-/// The to-explore list: regions with S̄_C > threshold that are not worthless and still promise
-/// something (a positive viewpoint term, or never entered yet), greedy by descending S̄_C
-/// (ties: nearer first, then by index).
+/// The to-explore list: regions with S̄_C > threshold that are not worthless and still have
+/// something to see (a positive viewpoint term: a region whose every sample sees nothing new is not
+/// worth a trip, however related its objects are; they have been seen already), greedy by
+/// descending S̄_C (ties: nearer first, then by index).
 std::vector<RegionCandidate> to_explore_list(std::vector<RegionCandidate> candidates, double activation_threshold,
                                              const mapping::SubregionGrid& grid);
 

@@ -54,6 +54,9 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.positive("sensor_range", sensor_range);
   c.at_least("coverage_rays", coverage_rays, 4);
   c.non_negative("unknown_depth", unknown_depth);
+  if (c.ok && camera_coverage != "off" && camera_coverage != "surfaces" && camera_coverage != "cells") {
+    c.fail("camera_coverage must be off, surfaces or cells, got '" + camera_coverage + "'");
+  }
   c.at_least("min_coverage_cells", min_coverage_cells, 1);
   c.positive("semantic_radius", semantic_radius);
   c.in_range("effective_relevance", effective_relevance, 0.0, 1.0);
@@ -74,6 +77,7 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.non_negative("activation_threshold", activation_threshold);
   c.non_negative("region_semantic_weight", region_semantic_weight);
   c.non_negative("region_switch_margin", region_switch_margin);
+  c.non_negative("region_distance_scale", region_distance_scale);
   c.at_least("global_samples_per_region", global_samples_per_region, 0);
   c.at_least("global_regions_per_cycle", global_regions_per_cycle, 0);
   c.in_range("semantic_alpha", semantic_alpha, 0.0, 1.0);
@@ -85,6 +89,7 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.non_negative("heading_min_displacement", heading_min_displacement);
   c.in_range("confirm_confidence", confirm_confidence, 0.0, 1.0);
   c.at_least("confirm_sightings", confirm_sightings, 1);
+  c.non_negative("verify_distance", verify_distance);
   c.positive("confirm_cluster_radius", confirm_cluster_radius);
   c.positive("approach_distance", approach_distance);
   c.positive("stop_distance", stop_distance);
@@ -117,6 +122,7 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("coverage_rays", o.coverage_rays);
   r.get("unknown_depth", o.unknown_depth);
   r.get("min_coverage_cells", o.min_coverage_cells);
+  r.get("camera_coverage", o.camera_coverage);
   r.get("semantic_radius", o.semantic_radius);
   r.get("effective_relevance", o.effective_relevance);
   r.get("semantic_saturation", o.semantic_saturation);
@@ -130,12 +136,14 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("waypoint_reached", o.waypoint_reached);
   r.get("global_max_distance", o.global_max_distance);
   r.get("stuck_cycles", o.stuck_cycles);
+  r.get("commit_to_goal", o.commit_to_goal);
   r.get("subregion_size", o.subregion_size);
   r.get("r_xy", o.r_xy);
   r.get("phase_one_threshold", o.phase_one_threshold);
   r.get("activation_threshold", o.activation_threshold);
   r.get("region_semantic_weight", o.region_semantic_weight);
   r.get("region_switch_margin", o.region_switch_margin);
+  r.get("region_distance_scale", o.region_distance_scale);
   r.get("global_samples_per_region", o.global_samples_per_region);
   r.get("global_regions_per_cycle", o.global_regions_per_cycle);
   r.get("semantic_alpha", o.semantic_alpha);
@@ -146,6 +154,7 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("heading_min_displacement", o.heading_min_displacement);
   r.get("confirm_confidence", o.confirm_confidence);
   r.get("confirm_sightings", o.confirm_sightings);
+  r.get("verify_distance", o.verify_distance);
   r.get("confirm_cluster_radius", o.confirm_cluster_radius);
   r.get("approach_distance", o.approach_distance);
   r.get("stop_distance", o.stop_distance);

@@ -30,7 +30,8 @@ struct SsrOptions {
   double sensor_range = 4.0;         ///< range of the visibility rays for S_cov [m]
   int coverage_rays = 120;           ///< rays cast around a viewpoint for S_cov
   double unknown_depth = 1.0;        ///< a ray counts unknown cells for at most this far past the known space [m]
-  int min_coverage_cells = 3;        ///< a viewpoint must see at least this many unobserved cells to be kept
+  int min_coverage_cells = 40;       ///< a viewpoint must see at least this many unobserved cells to be kept
+  std::string camera_coverage = "off";  ///< known cells still unobserved: off | surfaces | cells (CameraCoverageMode)
   double semantic_radius = 1.5;      ///< r: radius of the semantic-density cylinder [m]
   double effective_relevance = 0.2;  ///< a semantic point is "effective" for S_sem-density at this relevance
   double semantic_saturation = 8.0;  ///< S_sem-density normaliser: this many points give 1.0
@@ -46,6 +47,7 @@ struct SsrOptions {
   double waypoint_reached = 0.3;    ///< an intermediate waypoint within this distance is dropped [m]
   double global_max_distance = 60.0;  ///< path-distance bound of the robot's distance field [m]
   int stuck_cycles = 20;            ///< no progress to a goal (or no motion) for this many cycles: give it up
+  bool commit_to_goal = true;       ///< keep an exploration goal until reached or worthless (no per-cycle re-pick)
 
   // --- region level (§III-C) -----------------------------------------------------------------
   double subregion_size = 4.0;           ///< side of one square sub-region C_i [m]
@@ -54,6 +56,7 @@ struct SsrOptions {
   double activation_threshold = 0.05;    ///< S̄_C above this puts C_i on the to-explore list
   double region_semantic_weight = 1.0;   ///< weight of the region semantic score in S̄_C (paper: 1)
   double region_switch_margin = 0.2;     ///< keep the current target region unless another beats it by this fraction
+  double region_distance_scale = 8.0;    ///< d0 of the visiting order S̄_C·d0/(d0+d) [m]; 0 = pure descending S̄_C
   int global_samples_per_region = 4;     ///< viewpoints sampled in each region outside the local horizon
   int global_regions_per_cycle = 8;      ///< regions outside the horizon re-scored per cycle (round robin)
 
@@ -69,7 +72,8 @@ struct SsrOptions {
 
   // --- goal ----------------------------------------------------------------------------------
   double confirm_confidence = 0.5;   ///< c_min: detections of the target below this are ignored
-  int confirm_sightings = 3;         ///< k: cycles with a confident sighting needed to confirm
+  int confirm_sightings = 2;         ///< k: cycles with a confident sighting needed to confirm (baselines: 2)
+  double verify_distance = 8.0;      ///< an unconfirmed sighting this close (path metres) is checked before exploring
   double confirm_cluster_radius = 1.0;  ///< sightings within this distance belong to one object [m]
   double approach_distance = 0.8;    ///< approach a free cell within this distance of the object [m]
   double stop_distance = 0.8;        ///< stop once the robot is within this distance of the object [m]

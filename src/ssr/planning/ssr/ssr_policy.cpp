@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <limits>
 
 #include "ssr/core/error.hpp"
 #include "ssr/planning/ssr/path_costs.hpp"
@@ -19,6 +20,9 @@ ViewpointParams viewpoint_params(const SsrOptions& o) {
   p.sensor_range = o.sensor_range;
   p.rays = o.coverage_rays;
   p.unknown_depth = o.unknown_depth;
+  p.camera_mode = o.camera_coverage == "off"     ? CameraCoverageMode::kOff
+                  : o.camera_coverage == "cells" ? CameraCoverageMode::kCells
+                                                 : CameraCoverageMode::kSurfaces;
   p.semantic_radius = o.semantic_radius;
   p.effective_relevance = o.effective_relevance;
   p.semantic_saturation = o.semantic_saturation;
@@ -86,6 +90,8 @@ void SsrPolicy::reset(const Goal& goal) {
   tour_.clear();
   path_.clear();
   path_goal_.reset();
+  goal_kind_ = GoalKind::kOther;
+  goal_region_.reset();
   last_plan_time_.reset();
   visited_goals_.clear();
   cycles_without_progress_ = 0;
@@ -212,16 +218,58 @@ void SsrPolicy::detect_stuck(const Vec2& robot) {
   recent_.clear();
 }
 
-Command SsrPolicy::follow(std::vector<Vec2> path, const Vec2& goal, std::string reason, std::string mode) {
+Command SsrPolicy::follow(std::vector<Vec2> path, const Vec2& goal, std::string reason, std::string mode,
+                          GoalKind kind) {
   if (!path_goal_ || distance(*path_goal_, goal) > options_.waypoint_reached) {
     best_goal_distance_ = path.empty() ? 0.0 : distance(path.front(), goal);
     cycles_without_progress_ = 0;
   }
   path_ = std::move(path);
   path_goal_ = goal;
+  goal_kind_ = kind;
   reason_ = std::move(reason);
   mode_ = std::move(mode);
   return {path_, false, reason_};
+}
+
+// The robot turns at most 30° per step and drives only when it faces its waypoint, so a goal that
+// changes every cycle (fresh random samples give a fresh tour) leaves it turning on the spot. An
+// exploration goal is therefore kept until it is reached or given up, or until it is no longer
+// worth going to: a viewpoint that now sees fewer than min_coverage_cells unobserved cells, a
+// region that stopped being the target, a frontier cell that is no longer a frontier.
+std::optional<Command> SsrPolicy::keep_commitment(const std::optional<mapping::RegionIndex>& target,
+                                                  bool local_work) {
+  if (!options_.commit_to_goal || !path_goal_ || mode_ != "explore" || blocked(*path_goal_)) return std::nullopt;
+  const Vec2 goal = *path_goal_;
+  const bool worthless = options_.use_coverage_memory &&
+                         subregions_.state(subregions_.region_of(goal)) == mapping::RegionState::kWorthless;
+  std::string why;
+  switch (goal_kind_) {
+    case GoalKind::kViewpoint: {
+      const Viewpoint v = evaluator_.evaluate(*grid_, &camera_, semantic_.index(), goal);
+      if (worthless || v.coverage < options_.min_coverage_cells) return std::nullopt;
+      why = "local tour: keep viewpoint " + fmt_point(goal) + " (" + std::to_string(v.coverage) + " cells to see)";
+      break;
+    }
+    case GoalKind::kRegion:
+      // New local viewpoints (a room passed on the way) come first, as without commitment.
+      if (local_work || !target || !goal_region_ || !(*target == *goal_region_)) return std::nullopt;
+      why = "global: keep going to region " + fmt_point(subregions_.center(*target));
+      break;
+    case GoalKind::kFrontier:
+      if (local_work || !grid_->is_frontier(grid_->to_index(goal))) return std::nullopt;
+      why = "fallback: keep frontier " + fmt_point(goal);
+      break;
+    case GoalKind::kOther:
+      return std::nullopt;
+  }
+  auto path = field_.path_to(*grid_, grid_->to_index(goal));
+  if (!path) return std::nullopt;
+  ++stats_.counters["goals_kept"];
+  const auto region = goal_region_;
+  Command c = follow(std::move(*path), goal, why, "explore", goal_kind_);
+  goal_region_ = region;
+  return c;
 }
 
 std::optional<Command> SsrPolicy::approach(const Vec2& robot) {
@@ -250,6 +298,36 @@ std::optional<Command> SsrPolicy::approach(const Vec2& robot) {
   return std::nullopt;
 }
 
+// A target sighting that is not confirmed yet (seen in fewer than k cycles, e.g. a glimpse through
+// a door): drive toward it so the camera looks again. It is checked before exploring when its
+// path distance is at most `max_distance`. Reaching it without confirmation abandons it (a false
+// detection); with `last_resort` an unreachable one is abandoned too.
+std::optional<Command> SsrPolicy::verify_sighting(const Vec2& robot, double max_distance, bool last_resort) {
+  const auto cand = goals_.candidate_index();
+  if (!cand) return std::nullopt;
+  const Vec2 goal = goals_.objects()[*cand].position.xy();
+  const bool arrived = distance(robot, goal) <= options_.approach_distance;
+  const double inner = std::max(0.0, options_.approach_distance - grid_->resolution());
+  const auto cell = field_.valid() && !arrived ? field_.nearest_reached([&](const CellIndex& c) {
+    return distance(grid_->to_world(c), goal) <= inner;
+  }) : std::nullopt;
+  if (cell) {
+    const auto d = field_.distance(*cell);
+    if (d && *d > max_distance) return std::nullopt;  // too far to check now
+    if (auto path = field_.path_to(*grid_, *cell)) {
+      ++stats_.counters["verify_plans"];
+      return follow(std::move(*path), grid_->to_world(*cell),
+                    "verify: " + goal_.category + " sighted " + std::to_string(goals_.objects()[*cand].sightings) +
+                        "x at " + fmt_point(goal), "verify");
+    }
+  }
+  if (arrived || last_resort) {
+    goals_.abandon(*cand);
+    ++stats_.counters["candidates_rejected"];
+  }
+  return std::nullopt;
+}
+
 Command SsrPolicy::plan(const Observation& obs) {
   ++stats_.counters["replans"];
   last_plan_time_ = obs.time;
@@ -261,6 +339,7 @@ Command SsrPolicy::plan(const Observation& obs) {
   add_ms("distance_field", t);
 
   if (auto a = approach(robot)) return *a;
+  if (auto v = verify_sighting(robot, options_.verify_distance, false)) return *v;
 
   // (2) viewpoints in the local horizon.
   t = SteadyClock::now();
@@ -294,6 +373,10 @@ Command SsrPolicy::plan(const Observation& obs) {
   }
   const bool elsewhere = target && !(*target == subregions_.region_of(robot));
   add_ms("regions", t);
+  if (auto kept = keep_commitment(target, !stops.empty())) {
+    tour_ = {robot, *path_goal_};
+    return *kept;
+  }
 
   // (3)+(6) local tour through the final viewpoints, ending toward the target region.
   tour_.clear();
@@ -317,7 +400,7 @@ Command SsrPolicy::plan(const Observation& obs) {
     if (auto path = field_.path_to(*grid_, grid_->to_index(next))) {
       std::string why = "local tour: " + std::to_string(stops.size()) + " viewpoints, next " + fmt_point(next);
       if (elsewhere && anchor) why += ", toward region " + fmt_point(subregions_.center(*target));
-      return follow(std::move(*path), next, why, "explore");
+      return follow(std::move(*path), next, why, "explore", GoalKind::kViewpoint);
     }
   }
   // No useful local viewpoint: travel to the target region (TARE's global path).
@@ -327,27 +410,13 @@ Command SsrPolicy::plan(const Observation& obs) {
       std::snprintf(buf, sizeof buf, "global: to region %s (score %.2f)", fmt_point(subregions_.center(*target)).c_str(),
                     region_planner_.record(*target)->score);
       ++stats_.counters["global_moves"];
-      return follow(std::move(*path), *anchor, buf, "explore");
+      Command c = follow(std::move(*path), *anchor, buf, "explore", GoalKind::kRegion);
+      goal_region_ = target;
+      return c;
     }
   }
-  // Before giving up: look again at a target sighting that was never confirmed. Reaching it without
-  // confirmation abandons it (a false detection).
-  if (const auto cand = goals_.candidate_index()) {
-    const Vec2 goal = goals_.objects()[*cand].position.xy();
-    const double inner = std::max(0.0, options_.approach_distance - grid_->resolution());
-    const auto cell = field_.valid() ? field_.nearest_reached([&](const CellIndex& c) {
-      return distance(grid_->to_world(c), goal) <= inner;
-    }) : std::nullopt;
-    auto path = cell && distance(robot, goal) > options_.approach_distance ? field_.path_to(*grid_, *cell) : std::nullopt;
-    if (path) {
-      ++stats_.counters["verify_plans"];
-      return follow(std::move(*path), grid_->to_world(*cell),
-                    "verify: " + goal_.category + " sighted " + std::to_string(goals_.objects()[*cand].sightings) +
-                        "x at " + fmt_point(goal), "approach");
-    }
-    goals_.abandon(*cand);
-    ++stats_.counters["candidates_rejected"];
-  }
+  // Before giving up: look again at any target sighting that was never confirmed.
+  if (auto v = verify_sighting(robot, std::numeric_limits<double>::infinity(), true)) return *v;
   // Fallback: the nearest reachable frontier (the sampled sets can miss a narrow opening).
   const auto frontier = field_.valid() ? field_.nearest_reached([&](const CellIndex& c) {
     return grid_->is_frontier(c) && !blocked(grid_->to_world(c)) && distance(grid_->to_world(c), robot) > options_.viewpoint_reached;
@@ -356,7 +425,7 @@ Command SsrPolicy::plan(const Observation& obs) {
     if (auto path = field_.path_to(*grid_, *frontier)) {
       ++stats_.counters["frontier_fallbacks"];
       return follow(std::move(*path), grid_->to_world(*frontier), "fallback: nearest frontier " +
-                    fmt_point(grid_->to_world(*frontier)), "explore");
+                    fmt_point(grid_->to_world(*frontier)), "explore", GoalKind::kFrontier);
     }
   }
   mode_ = "done";

@@ -34,6 +34,9 @@
 
 namespace ssr::planning::ssr_planner {
 
+/// What the current exploration goal is, so the next replan can decide whether to keep it.
+enum class GoalKind { kOther, kViewpoint, kRegion, kFrontier };
+
 class SsrPolicy final : public Policy {
  public:
   /// Throws ssr::Error on invalid options, or when semantics are on and `reasoner` is null.
@@ -54,11 +57,14 @@ class SsrPolicy final : public Policy {
  private:
   Command plan(const Observation& obs);
   std::optional<Command> approach(const Vec2& robot);
+  std::optional<Command> verify_sighting(const Vec2& robot, double max_distance, bool last_resort);
   bool blocked(const Vec2& p) const;
   void prune_path(const Vec2& robot);
   void track_progress(const Vec2& robot);
   void detect_stuck(const Vec2& robot);
-  Command follow(std::vector<Vec2> path, const Vec2& goal, std::string reason, std::string mode);
+  Command follow(std::vector<Vec2> path, const Vec2& goal, std::string reason, std::string mode,
+                 GoalKind kind = GoalKind::kOther);
+  std::optional<Command> keep_commitment(const std::optional<mapping::RegionIndex>& target, bool local_work);
   void add_ms(const char* stage, std::chrono::steady_clock::time_point since);
 
   SsrOptions options_;
@@ -81,6 +87,8 @@ class SsrPolicy final : public Policy {
   std::vector<Vec2> tour_;
   std::vector<Vec2> path_;
   std::optional<Vec2> path_goal_;
+  GoalKind goal_kind_ = GoalKind::kOther;
+  std::optional<mapping::RegionIndex> goal_region_;  ///< target region of a kRegion goal
   std::optional<double> last_plan_time_;
   std::vector<Vec2> visited_goals_;   ///< goals reached or given up: not chosen again
   double best_goal_distance_ = 0;     ///< closest the robot got to path_goal_

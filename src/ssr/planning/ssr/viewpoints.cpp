@@ -30,7 +30,9 @@ void cast_coverage_rays(const Vec2& v, const ViewpointParams& p, double resoluti
         emit(c);
         return true;
       }
-      if (!covered(c)) emit(c);
+      const bool counts = p.camera_mode == CameraCoverageMode::kCells ||
+                          (p.camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied);
+      if (counts && !covered(c)) emit(c);
       return s != mapping::CellState::kOccupied;
     });
   }
@@ -80,12 +82,15 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
     throw Error("viewpoint evaluator: need sensor_range > 0, resolution > 0, rays >= 4, saturation > 0, "
                 "unknown_depth >= 0, semantic_radius > 0");
   }
-  // S_cov,max: the same rays from a cell centre in a free world the camera has never seen, where
-  // every ray runs to full range and every cell it visits counts.
+  // S_cov,max: the same rays from a cell centre in a free world the camera has never seen (every
+  // ray runs to full range and every cell counts), or, when only unknown cells and surfaces count,
+  // in an all-unknown world (each ray counts its first unknown_depth metres).
   std::vector<std::uint64_t> cells;
   const Vec2 centre{resolution_ / 2, resolution_ / 2};
+  const auto world = params_.camera_mode == CameraCoverageMode::kCells ? mapping::CellState::kFree
+                                                                       : mapping::CellState::kUnknown;
   cast_coverage_rays(
-      centre, params_, resolution_, [](const CellIndex&) { return mapping::CellState::kFree; },
+      centre, params_, resolution_, [&](const CellIndex&) { return world; },
       [](const CellIndex&) { return false; }, [&](const CellIndex& c) { cells.push_back(pack_cell(c)); });
   window_half_ = static_cast<int>(std::ceil(params_.sensor_range / resolution_)) + 2;
   sort_unique(cells);

@@ -5,12 +5,15 @@
 //                       occupancy grid within `sensor_range`. Unobserved = unknown (counted for at most
 //                       `unknown_depth` metres into unknown space: a sensor reveals the first unknown
 //                       cells beyond the known boundary, not what lies behind them), or known but never
-//                       in the camera's view (CameraCoverage). Rays stop after the first occupied cell.
+//                       in the camera's view (CameraCoverage; which known cells count is the
+//                       CameraCoverageMode). Rays stop after the first occupied cell.
 //   S_sem-density(v)  = number of effective semantic points (relevance >= effective_relevance)
 //                       within the infinitely tall cylinder of radius r around v.
 //   S_viewpoint(v)    = λ1 · S_cov / S_cov,max + λ2 · min(1, S_sem-density / saturation)
-//                       where S_cov,max is S_cov from the same rays in an unseen free world, so both
-//                       terms lie in [0, 1] and λ1, λ2 are their relative weights.
+//                       where S_cov,max is S_cov from the same rays in an unseen free world (mode
+//                       kCells) or in an all-unknown world (kSurfaces, kOff: what a viewpoint at the
+//                       edge of the known map could reveal at most), so both terms lie in about
+//                       [0, 1] and λ1, λ2 are their relative weights.
 //
 // Screening: stage 1 keeps candidates with S_cov >= min_coverage_cells and S_viewpoint >= threshold;
 // stage 2 picks greedily by marginal score (cells and semantic points already claimed by earlier
@@ -26,7 +29,15 @@
 
 namespace ssr::planning::ssr_planner {
 
+/// Which known cells the camera still has to look at (they count in S_cov besides unknown cells).
+enum class CameraCoverageMode {
+  kOff,       ///< none: S_cov counts unknown cells only (the lidar's view of exploration)
+  kSurfaces,  ///< occupied cells (walls, furniture: where objects are) the camera has not seen
+  kCells,     ///< every known cell the camera has not seen
+};
+
 struct ViewpointParams {
+  CameraCoverageMode camera_mode = CameraCoverageMode::kCells;
   double lambda1 = 1.0;
   double lambda2 = 1.0;
   double sensor_range = 4.0;
