@@ -17,6 +17,7 @@ struct Args {
   std::string out;
   std::string html;
   int max_steps = 0;
+  int figures_every = 25;
   std::vector<std::string> set;
 };
 
@@ -28,7 +29,12 @@ void setup(CLI::App& root) {
   cmd->add_option("--start", args->start, "start pose x,y,yaw (m, m, rad); default: drawn from --seed");
   cmd->add_option("--planner", args->planner, "planner name (oracle, frontier, random, ssr, ...)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "episode seed (sensor noise, detector, start)")->capture_default_str();
-  cmd->add_option("--out", args->out, "directory for trajectory.json and topdown.png");
+  cmd->add_option("--out", args->out, "directory for trajectory.json, topdown.png and figures/ (planner pictures)");
+  cmd->add_option("--figures-every", args->figures_every,
+                  "with --out: write figures/cycle_NNNN.png (viewpoints, tour, sub-regions, semantic points as the "
+                  "planner saw them) every K cycles and at the end; 0 = none")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--html", args->html, "also write a self-contained HTML replay of the episode to FILE");
   cmd->add_option("--max-steps", args->max_steps, "step budget (default 500)");
   cmd->add_option("--set", args->set, "override: section.key=value (robot, lidar, camera, detector, episode, planner)");
@@ -43,6 +49,7 @@ void setup(CLI::App& root) {
     c.html = args->html;
     if (args->max_steps > 0) c.max_steps = args->max_steps;
     c.overrides = args->set;
+    c.figures_every = args->figures_every;
     std::fputs(ssr::eval::run_run_command(c).c_str(), stdout);
   });
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 
 #include "ssr/core/file_io.hpp"
@@ -144,6 +146,42 @@ TEST(RunCommand, WritesTrajectoryAndTopdown) {
   const auto png = read_file(out / "topdown.png");
   ASSERT_GT(png.size(), 1000u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+TEST(RunCommand, WritesPlannerPicturesEveryKCyclesAndAtTheEnd) {
+  const fs::path out = fs::temp_directory_path() / ("ssr_run_fig_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  RunCommand c;
+  c.scene = fixture_path("two_rooms");
+  c.instruction = "Where is the TV?";
+  c.planner = "ssr";
+  c.seed = 2;
+  c.out = out;
+  c.max_steps = 25;
+  c.figures_every = 10;
+  const auto text = run_run_command(c);
+  const auto json = read_file(out / "trajectory.json");
+  const auto steps_at = json.find("\"steps\": ");
+  ASSERT_NE(steps_at, std::string::npos);
+  std::vector<std::string> names;
+  for (const auto& f : fs::directory_iterator(out / "figures")) names.push_back(f.path().filename().string());
+  std::sort(names.begin(), names.end());
+  ASSERT_GE(names.size(), 2u) << text;
+  EXPECT_EQ(names.front(), "cycle_0000.png");
+  if (names.size() > 2) {
+    EXPECT_EQ(names[1], "cycle_0010.png");
+  }
+  EXPECT_NE(text.find("planner pictures"), std::string::npos) << text;
+  // The first and the last picture differ: the robot moved and the map grew.
+  const auto first = read_file(out / "figures" / names.front());
+  const auto last = read_file(out / "figures" / names.back());
+  EXPECT_EQ(first.substr(1, 3), "PNG");
+  EXPECT_NE(first, last);
+  // figures_every = 0 writes none.
+  fs::remove_all(out);
+  c.figures_every = 0;
+  run_run_command(c);
+  EXPECT_FALSE(fs::exists(out / "figures"));
 }
 
 TEST(RunCommand, CliRunWritesTheFiles) {

@@ -7,6 +7,7 @@
 #include "ssr/core/file_io.hpp"
 #include "ssr/eval/episode_output.hpp"
 #include "ssr/eval/html_replay.hpp"
+#include "ssr/eval/planner_figure.hpp"
 #include "ssr/eval/report.hpp"
 #include "ssr/planning/policy.hpp"
 #include "ssr/sim/house_generator.hpp"
@@ -122,8 +123,20 @@ std::string run_run_command(const RunCommand& command) {
 
   PlannerSpec spec{command.planner, overrides.planner_config(command.planner), reasoner};
   ReplayRecorder recorder;
-  const auto run = run_episode(truth, episode, spec, options, command.html.empty() ? nullptr : &recorder);
+  std::unique_ptr<FigureRecorder> figures;
+  StepObservers observers;
+  if (!command.html.empty()) observers.add(&recorder);
+  if (!command.out.empty() && command.figures_every > 0) {
+    figures = std::make_unique<FigureRecorder>(truth, episode, command.planner, command.out / "figures",
+                                               command.figures_every);
+    observers.add(figures.get());
+  }
+  const auto run = run_episode(truth, episode, spec, options, observers.empty() ? nullptr : &observers);
   std::string text = format_outcome(run);
+  if (figures) {
+    text += "wrote " + std::to_string(figures->written().size()) + " planner pictures to " +
+            (command.out / "figures").string() + "/\n";
+  }
   if (!command.html.empty()) {
     write_html_replay(command.html, truth.scene(), episode, run, recorder);
     text += "wrote " + command.html.string() + "\n";

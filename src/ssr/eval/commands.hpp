@@ -34,8 +34,10 @@ struct RunCommand {
   std::filesystem::path html;     ///< non-empty: also write an HTML replay of the episode here
   std::optional<int> max_steps;
   std::vector<std::string> overrides;
+  int figures_every = 25;         ///< with `out`: a Figure-5 picture every this many cycles (0 = none)
 };
-/// Runs one episode, writes DIR/trajectory.json and DIR/topdown.png; returns the printed text.
+/// Runs one episode, writes DIR/trajectory.json, DIR/topdown.png and DIR/figures/cycle_NNNN.png;
+/// returns the printed text.
 std::string run_run_command(const RunCommand& command);
 
 struct EvalCommand {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "ssr/eval/planner_figure.hpp"
 #include "ssr/sim/floor_plan.hpp"
 #include "ssr/sim/geodesic.hpp"
 #include "ssr/sim/scene_geometry.hpp"
@@ -64,16 +65,7 @@ void write_topdown_png(const SceneTruth& truth, const Episode& episode, const Ep
   style.object_labels = false;
   sim::FloorPlanCanvas canvas(sim::scene_bounds(scene), style);
   canvas.draw_rooms(scene);
-  // The planner's explored map, if it shares one: free cells tinted, obstacles dark.
-  const auto& map = run.final_snapshot.map;
-  if (map.width > 0 && map.height > 0 && map.cells.size() == static_cast<std::size_t>(map.width) * map.height) {
-    std::vector<Rgba> colors(map.cells.size(), Rgba{0, 0, 0, 0});
-    for (std::size_t i = 0; i < map.cells.size(); ++i) {
-      if (map.cells[i] == 1) colors[i] = Rgba::hex(0x7fb3d5, 0.35);
-      else if (map.cells[i] == 2) colors[i] = Rgba::hex(0x34495e, 0.5);
-    }
-    canvas.draw_cells(map.origin, map.resolution, map.width, map.height, colors);
-  }
+  draw_planner_map(canvas, run.final_snapshot.map);  // the planner's explored map, if it shares one
   canvas.draw_walls(scene);
   canvas.draw_doors(scene);
   canvas.draw_objects(scene);

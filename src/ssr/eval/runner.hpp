@@ -88,6 +88,24 @@ class StepObserver {
   virtual void on_end(int last_cycle, const planning::Policy& policy) = 0;
 };
 
+/// Forwards every call to each observer in turn (e.g. an HTML replay and Figure-5 pictures).
+class StepObservers : public StepObserver {
+ public:
+  void add(StepObserver* observer) {
+    if (observer) observers_.push_back(observer);
+  }
+  bool empty() const { return observers_.empty(); }
+  void on_step(int cycle, const Observation& observation, const planning::Policy& policy) override {
+    for (auto* o : observers_) o->on_step(cycle, observation, policy);
+  }
+  void on_end(int last_cycle, const planning::Policy& policy) override {
+    for (auto* o : observers_) o->on_end(last_cycle, policy);
+  }
+
+ private:
+  std::vector<StepObserver*> observers_;
+};
+
 /// Runs one episode. Throws ssr::Error on bad input (unknown planner, non-navigable start).
 /// `observer` (optional) sees every cycle.
 EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const PlannerSpec& planner,
