@@ -21,6 +21,7 @@ coverage_rays: 120           # number of rays cast around each viewpoint for S_c
 unknown_depth: 1.0           # a ray counts unknown cells for at most this far into unknown space [m]
 min_coverage_cells: 40       # a viewpoint that sees fewer unobserved cells than this has no exploration value
 camera_coverage: off         # known cells that still count as unobserved: off (none), surfaces (occupied cells the camera has not seen), cells (all the camera has not seen)
+camera_sweep: true           # camera_coverage=off: once the lidar finds nothing left to explore, sweep the surfaces the camera has not seen before stopping
 semantic_radius: 1.5         # r: radius of the (infinitely tall) semantic-density cylinder [m]
 effective_relevance: 0.2     # semantic points with relevance >= this count in S_sem-density ("effective")
 semantic_saturation: 8.0     # S_sem-density normaliser: this many effective semantic points score 1
@@ -43,8 +44,9 @@ subregion_size: 4.0          # side of one square sub-region C_i [m]
 r_xy: 2.0                    # r_xy: Gaussian neighbourhood radius of a viewpoint; σ = (√2/2)·r_xy
 phase_one_threshold: 0.8     # phase one: a point inside the region's circumcircle stronger than this decides at once
 activation_threshold: 0.05   # S̄_C above this activates C_i (joins the to-explore list)
-region_semantic_weight: 1.0  # weight of the region semantic score in S̄_C = Σ S_viewpoint + w·S̄_v (paper: 1)
+region_semantic_weight: 2.0  # weight of the region semantic score in S̄_C = Σ S_viewpoint + w·S̄_v (paper: 1; 2 tuned on 72 episodes)
 region_switch_margin: 0.2    # hysteresis: switch target region only if another scores this fraction higher
+focus_target_region: true    # the local tour visits the target region's viewpoints only (false: all local ones, ending there)
 region_distance_scale: 8.0   # d0 [m]: regions are visited greedily by S̄_C·d0/(d0+d), d = path distance (0 = by S̄_C alone)
 global_samples_per_region: 4 # viewpoints sampled per region outside the local horizon (TARE's global layer)
 global_regions_per_cycle: 8  # regions outside the horizon re-scored per cycle (round robin)

@@ -145,6 +145,30 @@ TEST(SsrPolicy, ApproachesAConfirmedTargetAndStopsNearIt) {
   EXPECT_LE(distance(r.final_pose.position(), world.target->xy()), 1.0);
 }
 
+TEST(SsrPolicy, CameraSweepFindsATargetTheLidarExplorationMissed) {
+  // Defaults (camera_coverage=off, camera_sweep=true): the lidar maps the room whole at once and the
+  // robot leaves to explore the corridor; with nothing unknown left it sweeps the unseen surfaces,
+  // sees the target and stops next to it.
+  MiniWorld world = room_with_exit();
+  world.target = Vec3{-2.0, -2.2, 0.4};
+  auto policy = make_policy("ssr", PolicyContext{});
+  policy->reset({"toilet", "I need a toilet"});
+  const RunResult r = simulate(*policy, world, {1.5, 1.5, 0.0}, 400);
+  ASSERT_TRUE(r.stopped) << r.reason;
+  EXPECT_NE(r.reason.find("goal reached"), std::string::npos) << r.reason;
+  EXPECT_LE(distance(r.final_pose.position(), world.target->xy()), 1.0);
+  EXPECT_EQ(policy->stats().counters.at("camera_sweeps"), 1);
+  // Without the sweep the same run ends with "exploration complete" and no target.
+  YAML::Node config;
+  apply_override(config, "camera_sweep=false");
+  PolicyContext ctx;
+  ctx.config = config;
+  auto no_sweep = make_policy("ssr", ctx);
+  no_sweep->reset({"toilet", "I need a toilet"});
+  const RunResult n = simulate(*no_sweep, world, {1.5, 1.5, 0.0}, 400);
+  EXPECT_EQ(n.reason, "exploration complete: no frontier or active region left");
+}
+
 TEST(SsrPolicy, StopsWhenAClosedRoomIsExplored) {
   MiniWorld world;
   world.walls = {{{-2, -2}, {2, -2}}, {{-2, 2}, {2, 2}}, {{-2, -2}, {-2, 2}}, {{2, -2}, {2, 2}}};
@@ -227,6 +251,7 @@ TEST(SsrPolicy, CommitmentKeepsTheExplorationGoal) {
   auto run = [&](const char* commit) {
     YAML::Node config;
     apply_override(config, std::string("commit_to_goal=") + commit);
+    apply_override(config, "focus_target_region=false");  // region switches would move the goal too
     PolicyContext ctx;
     ctx.config = config;
     auto policy = make_policy("tare", ctx);

@@ -123,6 +123,7 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("unknown_depth", o.unknown_depth);
   r.get("min_coverage_cells", o.min_coverage_cells);
   r.get("camera_coverage", o.camera_coverage);
+  r.get("camera_sweep", o.camera_sweep);
   r.get("semantic_radius", o.semantic_radius);
   r.get("effective_relevance", o.effective_relevance);
   r.get("semantic_saturation", o.semantic_saturation);
@@ -144,6 +145,7 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("region_semantic_weight", o.region_semantic_weight);
   r.get("region_switch_margin", o.region_switch_margin);
   r.get("region_distance_scale", o.region_distance_scale);
+  r.get("focus_target_region", o.focus_target_region);
   r.get("global_samples_per_region", o.global_samples_per_region);
   r.get("global_regions_per_cycle", o.global_regions_per_cycle);
   r.get("semantic_alpha", o.semantic_alpha);

@@ -31,6 +31,7 @@ struct SsrOptions {
   int coverage_rays = 120;           ///< rays cast around a viewpoint for S_cov
   double unknown_depth = 1.0;        ///< a ray counts unknown cells for at most this far past the known space [m]
   int min_coverage_cells = 40;       ///< a viewpoint must see at least this many unobserved cells to be kept
+  bool camera_sweep = true;          ///< with camera_coverage=off: after lidar exploration, sweep unseen surfaces
   std::string camera_coverage = "off";  ///< known cells still unobserved: off | surfaces | cells (CameraCoverageMode)
   double semantic_radius = 1.5;      ///< r: radius of the semantic-density cylinder [m]
   double effective_relevance = 0.2;  ///< a semantic point is "effective" for S_sem-density at this relevance
@@ -54,8 +55,9 @@ struct SsrOptions {
   double r_xy = 2.0;                     ///< r_xy: neighbourhood radius of the Gaussian search; σ = (√2/2)·r_xy
   double phase_one_threshold = 0.8;      ///< phase one returns the first point stronger than this
   double activation_threshold = 0.05;    ///< S̄_C above this puts C_i on the to-explore list
-  double region_semantic_weight = 1.0;   ///< weight of the region semantic score in S̄_C (paper: 1)
+  double region_semantic_weight = 2.0;   ///< weight of the region semantic score in S̄_C (paper: 1)
   double region_switch_margin = 0.2;     ///< keep the current target region unless another beats it by this fraction
+  bool focus_target_region = true;       ///< the local tour visits only the target region's viewpoints (else all, ending there)
   double region_distance_scale = 8.0;    ///< d0 of the visiting order S̄_C·d0/(d0+d) [m]; 0 = pure descending S̄_C
   int global_samples_per_region = 4;     ///< viewpoints sampled in each region outside the local horizon
   int global_regions_per_cycle = 8;      ///< regions outside the horizon re-scored per cycle (round robin)

@@ -33,6 +33,14 @@ ViewpointParams viewpoint_params(const SsrOptions& o) {
   return p;
 }
 
+// The camera sweep after lidar exploration: the same viewpoints, now also counting the surfaces
+// the camera has not looked at.
+ViewpointParams sweep_params(const SsrOptions& o) {
+  ViewpointParams p = viewpoint_params(o);
+  p.camera_mode = CameraCoverageMode::kSurfaces;
+  return p;
+}
+
 mapping::CoverageMemoryOptions memory_options(const SsrOptions& o) {
   mapping::CoverageMemoryOptions m;
   m.fov_radius = o.fov_radius;
@@ -73,6 +81,7 @@ SsrPolicy::SsrPolicy(SsrOptions options, std::shared_ptr<reasoning::Reasoner> re
       semantic_(options_.use_semantics, options_.semantic_buffer, options_.semantic_alpha, std::move(reasoner)),
       goals_({options_.confirm_confidence, options_.confirm_sightings, options_.confirm_cluster_radius}),
       evaluator_(viewpoint_params(options_), options_.occupancy.resolution),
+      sweep_evaluator_(sweep_params(options_), options_.occupancy.resolution),
       region_planner_(options_),
       tsp_(make_tsp_solver()) {}
 
@@ -92,6 +101,7 @@ void SsrPolicy::reset(const Goal& goal) {
   path_goal_.reset();
   goal_kind_ = GoalKind::kOther;
   goal_region_.reset();
+  sweeping_ = false;
   last_plan_time_.reset();
   visited_goals_.clear();
   cycles_without_progress_ = 0;
@@ -246,7 +256,8 @@ std::optional<Command> SsrPolicy::keep_commitment(const std::optional<mapping::R
   std::string why;
   switch (goal_kind_) {
     case GoalKind::kViewpoint: {
-      const Viewpoint v = evaluator_.evaluate(*grid_, &camera_, semantic_.index(), goal);
+      if (options_.focus_target_region && target && !(subregions_.region_of(goal) == *target)) return std::nullopt;
+      const Viewpoint v = evaluator().evaluate(*grid_, &camera_, semantic_.index(), goal);
       if (worthless || v.coverage < options_.min_coverage_cells) return std::nullopt;
       why = "local tour: keep viewpoint " + fmt_point(goal) + " (" + std::to_string(v.coverage) + " cells to see)";
       break;
@@ -347,10 +358,10 @@ Command SsrPolicy::plan(const Observation& obs) {
   const Box2 horizon{robot - Vec2{half, half}, robot + Vec2{half, half}};
   viewpoints_ = {};
   for (const auto& p : sample_traversable(*grid_, horizon, options_.viewpoint_samples, rng_)) {
-    viewpoints_.sampled.push_back(evaluator_.evaluate(*grid_, &camera_, semantic_.index(), p));
+    viewpoints_.sampled.push_back(evaluator().evaluate(*grid_, &camera_, semantic_.index(), p));
   }
   stats_.counters["viewpoints_evaluated"] += static_cast<std::int64_t>(viewpoints_.sampled.size());
-  evaluator_.screen(viewpoints_);
+  evaluator().screen(viewpoints_);
   std::vector<Vec2> stops;
   for (const auto i : viewpoints_.final) {
     const Vec2 p = viewpoints_.sampled[i].position;
@@ -362,7 +373,7 @@ Command SsrPolicy::plan(const Observation& obs) {
 
   // (4) regions and the target region.
   t = SteadyClock::now();
-  region_planner_.update(*grid_, subregions_, &camera_, semantic_.index(), evaluator_, viewpoints_, horizon, robot,
+  region_planner_.update(*grid_, subregions_, &camera_, semantic_.index(), evaluator(), viewpoints_, horizon, robot,
                          rng_, stats_.counters["replans"]);
   stats_.counters["global_evaluations"] = region_planner_.global_evaluations();
   auto target = region_planner_.choose_target(field_, *grid_);
@@ -372,6 +383,15 @@ Command SsrPolicy::plan(const Observation& obs) {
     if (anchor && blocked(*anchor)) anchor.reset();
   }
   const bool elsewhere = target && !(*target == subregions_.region_of(robot));
+  // The target region steers the local tour: its own viewpoints when it has any; otherwise the
+  // robot heads for it (global move) instead of touring viewpoints elsewhere first.
+  if (options_.focus_target_region && target) {
+    std::vector<Vec2> inside;
+    for (const auto& p : stops) {
+      if (subregions_.region_of(p) == *target) inside.push_back(p);
+    }
+    if (!inside.empty() || anchor) stops = std::move(inside);
+  }
   add_ms("regions", t);
   if (auto kept = keep_commitment(target, !stops.empty())) {
     tour_ = {robot, *path_goal_};
@@ -427,6 +447,14 @@ Command SsrPolicy::plan(const Observation& obs) {
       return follow(std::move(*path), grid_->to_world(*frontier), "fallback: nearest frontier " +
                     fmt_point(grid_->to_world(*frontier)), "explore", GoalKind::kFrontier);
     }
+  }
+  // Lidar exploration is complete but the target was not found: objects in rooms the lidar mapped
+  // from a distance may never have been in the camera's view, so look at those surfaces first.
+  if (!sweeping_ && options_.camera_sweep && options_.camera_coverage == "off") {
+    sweeping_ = true;
+    region_planner_.reset();  // region terms were computed without the surfaces
+    ++stats_.counters["camera_sweeps"];
+    return plan(obs);
   }
   mode_ = "done";
   path_.clear();

@@ -10,7 +10,8 @@
 //                TSP tour from the robot through the final viewpoints, ending at the target
 //                region's anchor when that region is elsewhere -> path to the first tour stop;
 //                no viewpoint: path to the target region; nothing: nearest reachable frontier;
-//                nothing at all: stop ("exploration complete").
+//                nothing at all: a camera sweep of the surfaces the camera has not seen (once),
+//                then stop ("exploration complete").
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -66,6 +67,7 @@ class SsrPolicy final : public Policy {
                  GoalKind kind = GoalKind::kOther);
   std::optional<Command> keep_commitment(const std::optional<mapping::RegionIndex>& target, bool local_work);
   void add_ms(const char* stage, std::chrono::steady_clock::time_point since);
+  const ViewpointEvaluator& evaluator() const { return sweeping_ ? sweep_evaluator_ : evaluator_; }
 
   SsrOptions options_;
   std::uint64_t seed_;
@@ -77,6 +79,8 @@ class SsrPolicy final : public Policy {
   SemanticLayer semantic_;
   GoalTracker goals_;
   ViewpointEvaluator evaluator_;
+  ViewpointEvaluator sweep_evaluator_;  ///< counts unseen surfaces too (camera sweep)
+  bool sweeping_ = false;               ///< lidar exploration done, target not found: camera sweep
   RegionPlanner region_planner_;
   std::unique_ptr<TspSolver> tsp_;
   mapping::DistanceField field_;
