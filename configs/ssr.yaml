@@ -44,7 +44,7 @@ subregion_size: 4.0          # side of one square sub-region C_i [m]
 r_xy: 2.0                    # r_xy: Gaussian neighbourhood radius of a viewpoint; σ = (√2/2)·r_xy
 phase_one_threshold: 0.8     # phase one: a point inside the region's circumcircle stronger than this decides at once
 activation_threshold: 0.05   # S̄_C above this activates C_i (joins the to-explore list)
-region_semantic_weight: 2.0  # weight of the region semantic score in S̄_C = Σ S_viewpoint + w·S̄_v (paper: 1; 2 tuned on 72 episodes)
+region_semantic_weight: 1.0  # weight of the region semantic score in S̄_C = Σ S_viewpoint + w·S̄_v (paper: 1)
 region_switch_margin: 0.2    # hysteresis: switch target region only if another scores this fraction higher
 focus_target_region: true    # the local tour visits the target region's viewpoints only (false: all local ones, ending there)
 region_distance_scale: 8.0   # d0 [m]: regions are visited greedily by S̄_C·d0/(d0+d), d = path distance (0 = by S̄_C alone)

@@ -6,6 +6,7 @@
 #include "ssr/eval/episode_generator.hpp"
 #include "ssr/eval/runner.hpp"
 #include "ssr/sim/house_generator.hpp"
+#include "ssr/sim/scene.hpp"
 
 namespace ssr::eval {
 namespace {
@@ -44,15 +45,71 @@ TEST(SsrEpisode, ReachesGoalsInSmallGeneratedHouses) {
   const Tally t = run_houses("ssr", {3, 5}, 2);
   std::printf("ssr: %d/%d successes, mean SPL %.3f\n", t.success, t.episodes, t.spl / t.episodes);
   ASSERT_GT(t.episodes, 0);
-  // Measured 2/4 with the defaults; SR over many episodes comes from `ssrzson eval` (docs/planner.md §10).
-  EXPECT_GE(t.success, 1) << "ssr never reached a goal";
+  // Measured 4/4 with the defaults; SR over many episodes comes from `ssrzson eval` (docs/planner.md).
+  EXPECT_GE(t.success, 3);
 }
 
 TEST(SsrEpisode, TareExploresAndFindsGoalsToo) {
   const Tally t = run_houses("tare", {3}, 2);
   std::printf("tare: %d/%d successes, mean SPL %.3f\n", t.success, t.episodes, t.spl / t.episodes);
   ASSERT_GT(t.episodes, 0);
-  EXPECT_GE(t.success, 1) << "tare never reached a goal";
+  EXPECT_GE(t.success, 1) << "tare never reached a goal";  // measured 2/2
+}
+
+// The paper's claim in one house (tests/data/scenes/sink_hint.json): from the hallway the robot
+// sees, through one door, a bathroom with a sink, a towel and a bathtub (the toilet is in a
+// separate WC behind it); the other door, nearer to the start, leads to a bedroom and an office.
+// Geometric exploration (tare) takes the nearer bedroom first; ssr takes the bathroom, because its
+// objects are related to the target, and reaches the toilet in far fewer steps.
+struct FirstRoom {
+  bool bathroom_first = false;
+  bool success = false;
+  int steps = 0;
+};
+
+FirstRoom run_sink_hint(const std::string& planner, std::uint64_t seed) {
+  const SceneTruth truth(sim::load_scene(std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/sink_hint.json"));
+  Episode e;
+  e.id = "sink_hint";
+  e.scene = "sink_hint.json";
+  e.goal_category = "toilet";
+  e.instruction = "Where is the toilet?";
+  e.start = {6.6, 1.0, 2.6};  // in the hallway, 1 m from the bedroom door, facing the bathroom door
+  e.seed = seed;
+  e.geodesic_distance = truth.goal_field("toilet")->distance(e.start.position());
+  const auto run = run_episode(truth, e, ssr_spec(planner), read_run_options(YAML::Node(), "defaults"));
+  FirstRoom out;
+  for (const auto& p : run.positions) {
+    if (p.y > 2.3) {  // past the hallway's north wall: in the bathroom (x < 5) or the bedroom
+      out.bathroom_first = p.x < 5.0;
+      break;
+    }
+  }
+  out.success = run.result.metrics.success;
+  out.steps = run.result.metrics.steps;
+  return out;
+}
+
+TEST(SsrEpisode, RelatedObjectsDrawTheRobotTowardTheTarget) {
+  int ssr_bath = 0, tare_bath = 0, ssr_steps = 0, tare_steps = 0, ssr_success = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const FirstRoom s = run_sink_hint("ssr", seed);
+    const FirstRoom t = run_sink_hint("tare", seed);
+    std::printf("seed %llu: ssr %s first, %s in %d steps; tare %s first, %s in %d steps\n",
+                static_cast<unsigned long long>(seed), s.bathroom_first ? "bathroom" : "bedroom",
+                s.success ? "success" : "failure", s.steps, t.bathroom_first ? "bathroom" : "bedroom",
+                t.success ? "success" : "failure", t.steps);
+    ssr_bath += s.bathroom_first ? 1 : 0;
+    tare_bath += t.bathroom_first ? 1 : 0;
+    ssr_success += s.success ? 1 : 0;
+    ssr_steps += s.steps;
+    tare_steps += t.steps;
+  }
+  // Measured: ssr bathroom first 3/3 (about 47 steps each), tare bedroom first 3/3 (133-322 steps).
+  EXPECT_GE(ssr_bath, 2) << "ssr did not prefer the semantically telling room";
+  EXPECT_LE(tare_bath, 1) << "the geometric preference changed: the test no longer separates the two";
+  EXPECT_GE(ssr_success, 2);
+  EXPECT_LT(ssr_steps, tare_steps);
 }
 
 }  // namespace

@@ -65,6 +65,8 @@ TEST(SsrViewpoints, CoverageCountsUnknownCellsUntilWallsAndDepth) {
 TEST(SsrViewpoints, ScoreFormulaAndSaturation) {
   const ViewpointEvaluator eval(four_rays(), 0.1);
   EXPECT_DOUBLE_EQ(eval.score(161, 0), 1.0);
+  EXPECT_DOUBLE_EQ(eval.score(322, 0), 1.0);  // the coverage term saturates at 1 too
+  EXPECT_DOUBLE_EQ(eval.score(322, 1), 1.25);
   EXPECT_DOUBLE_EQ(eval.score(0, 1), 0.25);
   EXPECT_DOUBLE_EQ(eval.score(0, 10), 0.5);  // semantic term saturates at 1
 }

@@ -30,7 +30,7 @@ const RegionRecord* RegionPlanner::record(const mapping::RegionIndex& r) const {
 void RegionPlanner::update(const mapping::OccupancyGrid& grid, const mapping::SubregionGrid& regions,
                            const CameraCoverage* camera, const SemanticIndex& cloud,
                            const ViewpointEvaluator& evaluator, const ViewpointSet& local, const Box2& horizon,
-                           const Vec2& robot, Rng& rng, std::int64_t cycle) {
+                           const Vec2& robot, Rng& rng, std::int64_t cycle, const mapping::DistanceField* reachable) {
   if (grid.max_index().x < grid.min_index().x) return;  // nothing mapped yet
   const double res = grid.resolution();
   const auto lo = regions.region_of(grid.to_world(grid.min_index()) - Vec2{res, res});
@@ -80,7 +80,7 @@ void RegionPlanner::update(const mapping::OccupancyGrid& grid, const mapping::Su
     RegionRecord r;
     r.sampled_cycle = cycle;
     const Box2 b = regions.bounds(idx);
-    for (const auto& p : sample_traversable(grid, b, options_.global_samples_per_region, rng)) {
+    for (const auto& p : sample_traversable(grid, b, options_.global_samples_per_region, rng, reachable)) {
       const Viewpoint v = evaluator.evaluate(grid, camera, cloud, p);
       ++global_evaluations_;
       ++r.samples;

@@ -39,7 +39,8 @@ class RegionPlanner {
 
   void update(const mapping::OccupancyGrid& grid, const mapping::SubregionGrid& regions, const CameraCoverage* camera,
               const SemanticIndex& cloud, const ViewpointEvaluator& evaluator, const ViewpointSet& local,
-              const Box2& horizon, const Vec2& robot, Rng& rng, std::int64_t cycle);
+              const Box2& horizon, const Vec2& robot, Rng& rng, std::int64_t cycle,
+              const mapping::DistanceField* reachable = nullptr);
 
   /// The region of the to-explore list with the best discounted_score() of its reachable anchor
   /// (`field` from the robot), keeping the previous target unless another beats it by

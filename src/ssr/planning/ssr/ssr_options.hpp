@@ -55,7 +55,7 @@ struct SsrOptions {
   double r_xy = 2.0;                     ///< r_xy: neighbourhood radius of the Gaussian search; σ = (√2/2)·r_xy
   double phase_one_threshold = 0.8;      ///< phase one returns the first point stronger than this
   double activation_threshold = 0.05;    ///< S̄_C above this puts C_i on the to-explore list
-  double region_semantic_weight = 2.0;   ///< weight of the region semantic score in S̄_C (paper: 1)
+  double region_semantic_weight = 1.0;   ///< weight of the region semantic score in S̄_C (paper: 1)
   double region_switch_margin = 0.2;     ///< keep the current target region unless another beats it by this fraction
   bool focus_target_region = true;       ///< the local tour visits only the target region's viewpoints (else all, ending there)
   double region_distance_scale = 8.0;    ///< d0 of the visiting order S̄_C·d0/(d0+d) [m]; 0 = pure descending S̄_C

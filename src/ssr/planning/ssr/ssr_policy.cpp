@@ -357,7 +357,7 @@ Command SsrPolicy::plan(const Observation& obs) {
   const double half = options_.local_horizon_size / 2;
   const Box2 horizon{robot - Vec2{half, half}, robot + Vec2{half, half}};
   viewpoints_ = {};
-  for (const auto& p : sample_traversable(*grid_, horizon, options_.viewpoint_samples, rng_)) {
+  for (const auto& p : sample_traversable(*grid_, horizon, options_.viewpoint_samples, rng_, &field_)) {
     viewpoints_.sampled.push_back(evaluator().evaluate(*grid_, &camera_, semantic_.index(), p));
   }
   stats_.counters["viewpoints_evaluated"] += static_cast<std::int64_t>(viewpoints_.sampled.size());
@@ -374,7 +374,7 @@ Command SsrPolicy::plan(const Observation& obs) {
   // (4) regions and the target region.
   t = SteadyClock::now();
   region_planner_.update(*grid_, subregions_, &camera_, semantic_.index(), evaluator(), viewpoints_, horizon, robot,
-                         rng_, stats_.counters["replans"]);
+                         rng_, stats_.counters["replans"], &field_);
   stats_.counters["global_evaluations"] = region_planner_.global_evaluations();
   auto target = region_planner_.choose_target(field_, *grid_);
   std::optional<Vec2> anchor;

@@ -98,7 +98,7 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
 }
 
 double ViewpointEvaluator::score(int coverage, int semantic_count) const {
-  const double cov = static_cast<double>(coverage) / max_coverage_;
+  const double cov = std::min(1.0, static_cast<double>(coverage) / max_coverage_);
   const double sem = std::min(1.0, semantic_count / params_.semantic_saturation);
   return params_.lambda1 * cov + params_.lambda2 * sem;
 }
@@ -128,7 +128,7 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
     std::sort(out.semantic_ids.begin(), out.semantic_ids.end());
   }
   out.semantic_count = static_cast<int>(out.semantic_ids.size());
-  out.coverage_term = static_cast<double>(out.coverage) / max_coverage_;
+  out.coverage_term = std::min(1.0, static_cast<double>(out.coverage) / max_coverage_);
   out.semantic_term = std::min(1.0, out.semantic_count / params_.semantic_saturation);
   out.score = params_.lambda1 * out.coverage_term + params_.lambda2 * out.semantic_term;
   return out;
@@ -204,7 +204,8 @@ void ViewpointEvaluator::screen(ViewpointSet& set) const {
   }
 }
 
-std::vector<Vec2> sample_traversable(const mapping::OccupancyGrid& grid, const Box2& area, int count, Rng& rng) {
+std::vector<Vec2> sample_traversable(const mapping::OccupancyGrid& grid, const Box2& area, int count, Rng& rng,
+                                     const mapping::DistanceField* reachable) {
   std::vector<Vec2> out;
   if (count <= 0) return out;
   const CellIndex lo0 = grid.to_index(area.min), hi0 = grid.to_index(area.max);
@@ -213,7 +214,9 @@ std::vector<Vec2> sample_traversable(const mapping::OccupancyGrid& grid, const B
   std::vector<CellIndex> cells;
   for (int y = lo.y; y <= hi.y; ++y) {
     for (int x = lo.x; x <= hi.x; ++x) {
-      if (grid.is_traversable({x, y}) && area.contains(grid.to_world({x, y}))) cells.push_back({x, y});
+      if (!grid.is_traversable({x, y}) || !area.contains(grid.to_world({x, y}))) continue;
+      if (reachable && !reachable->distance({x, y})) continue;
+      cells.push_back({x, y});
     }
   }
   // Partial Fisher-Yates: the first `count` entries become a uniform sample without replacement.

@@ -9,11 +9,12 @@
 //                       CameraCoverageMode). Rays stop after the first occupied cell.
 //   S_sem-density(v)  = number of effective semantic points (relevance >= effective_relevance)
 //                       within the infinitely tall cylinder of radius r around v.
-//   S_viewpoint(v)    = λ1 · S_cov / S_cov,max + λ2 · min(1, S_sem-density / saturation)
+//   S_viewpoint(v)    = λ1 · min(1, S_cov / S_cov,max) + λ2 · min(1, S_sem-density / saturation)
 //                       where S_cov,max is S_cov from the same rays in an unseen free world (mode
 //                       kCells) or in an all-unknown world (kSurfaces, kOff: what a viewpoint at the
-//                       edge of the known map could reveal at most), so both terms lie in about
-//                       [0, 1] and λ1, λ2 are their relative weights.
+//                       edge of the known map could reveal from one spot; a viewpoint looking at an
+//                       unknown boundary a few metres away sees a wider band, hence the clamp), so
+//                       both terms lie in [0, 1] and λ1, λ2 are their relative weights.
 //
 // Screening: stage 1 keeps candidates with S_cov >= min_coverage_cells and S_viewpoint >= threshold;
 // stage 2 picks greedily by marginal score (cells and semantic points already claimed by earlier
@@ -23,6 +24,7 @@
 
 #include "ssr/core/geometry.hpp"
 #include "ssr/core/random.hpp"
+#include "ssr/mapping/distance_field.hpp"
 #include "ssr/mapping/occupancy_grid.hpp"
 #include "ssr/planning/ssr/camera_coverage.hpp"
 #include "ssr/planning/ssr/semantic_index.hpp"
@@ -56,7 +58,7 @@ struct Viewpoint {
   Vec2 position;
   int coverage = 0;              ///< S_cov
   int semantic_count = 0;        ///< S_sem-density
-  double coverage_term = 0;      ///< S_cov / S_cov,max
+  double coverage_term = 0;      ///< min(1, S_cov / S_cov,max)
   double semantic_term = 0;      ///< min(1, S_sem-density / saturation)
   double score = 0;              ///< S_viewpoint
   std::vector<std::uint64_t> unknown_cells;  ///< packed keys of the counted cells (distinct), for marginal gains
@@ -97,6 +99,9 @@ class ViewpointEvaluator {
 };
 
 /// Up to `count` distinct traversable cells whose centres lie inside `area`, uniformly at random.
-std::vector<Vec2> sample_traversable(const mapping::OccupancyGrid& grid, const Box2& area, int count, Rng& rng);
+/// With `reachable` (a field computed from the robot on this grid), only cells it reached: a free
+/// patch seen through a door but not yet connected in the map is no place to go yet.
+std::vector<Vec2> sample_traversable(const mapping::OccupancyGrid& grid, const Box2& area, int count, Rng& rng,
+                                     const mapping::DistanceField* reachable = nullptr);
 
 }  // namespace ssr::planning::ssr_planner
