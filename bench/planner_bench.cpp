@@ -4,7 +4,6 @@
 // Every measured step() replans (replan_period_s is set tiny). Reports mean / p95 / max per cycle
 // (wall and thread CPU time) and the mean wall time per stage (PlannerStats deltas) as counters.
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "bench_timing.hpp"
 #include "ssr/core/config.hpp"
 #include "ssr/core/random.hpp"
 #include "ssr/planning/policy.hpp"
@@ -20,6 +20,8 @@
 namespace {
 
 using namespace ssr;
+using ssr::bench::percentile;
+using ssr::bench::thread_cpu_ms;
 
 struct Segment {
   Vec2 a, b;
@@ -98,18 +100,6 @@ struct Scene {
     return o;
   }
 };
-
-// Thread CPU time: meaningful "one core" numbers even when the machine is shared.
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
 
 Pose2 drive(const Pose2& pose, const std::vector<Vec2>& path) {
   Pose2 p = pose;
