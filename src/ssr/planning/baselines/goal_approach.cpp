@@ -100,6 +100,29 @@ Approach approach_target(const mapping::OccupancyGrid& grid, const mapping::Dist
   return a;
 }
 
+GoalDecision approach_confirmed_goal(GoalTracker& tracker, const mapping::OccupancyGrid& grid,
+                                     const mapping::DistanceField& field, const Vec2& robot, bool stuck,
+                                     const GoalApproachOptions& options, int& no_path_cycles) {
+  GoalDecision d;
+  const auto goal = tracker.confirmed(robot);
+  if (!goal) return d;
+  auto& cluster = tracker.cluster(*goal);
+  const auto a = approach_target(grid, field, robot, cluster.position, options);
+  if (a.stop) {
+    d.command = Command{{}, true, "goal confirmed and within reach"};
+    return d;
+  }
+  no_path_cycles = (a.path.empty() || stuck) ? no_path_cycles + 1 : 0;
+  if (no_path_cycles >= options.give_up_cycles) {
+    cluster.abandoned = true;
+    no_path_cycles = 0;
+    d.abandoned = true;
+    return d;
+  }
+  if (!a.path.empty()) d.command = Command{a.path, false, "approaching confirmed goal"};
+  return d;
+}
+
 MapSnapshot map_snapshot(const mapping::OccupancyGrid& grid) {
   MapSnapshot m;
   m.resolution = grid.resolution();

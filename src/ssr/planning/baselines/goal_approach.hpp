@@ -73,6 +73,18 @@ struct Approach {
 Approach approach_target(const mapping::OccupancyGrid& grid, const mapping::DistanceField& field, const Vec2& robot,
                          const Vec2& target, const GoalApproachOptions& options);
 
+/// The confirmed-goal branch the simple baselines share, once per cycle. With a confirmed target
+/// (nearest to the robot): `command` stops when within reach, else follows a path toward it. A target
+/// without a path, or with the robot stuck, for give_up_cycles consecutive cycles is abandoned
+/// (`abandoned` set; exploration resumes). No command: the caller explores.
+struct GoalDecision {
+  std::optional<Command> command;
+  bool abandoned = false;
+};
+GoalDecision approach_confirmed_goal(GoalTracker& tracker, const mapping::OccupancyGrid& grid,
+                                     const mapping::DistanceField& field, const Vec2& robot, bool stuck,
+                                     const GoalApproachOptions& options, int& no_path_cycles);
+
 /// The planner's map as a snapshot layer.
 MapSnapshot map_snapshot(const mapping::OccupancyGrid& grid);
 

@@ -69,27 +69,12 @@ Command RandomWalkPolicy::step(const Observation& obs) {
   const bool stuck = stuck_.update(robot, ex.stuck_cycles, ex.stuck_distance);
 
   Command command;
-  if (const auto goal = tracker_.confirmed(robot)) {
-    auto& cluster = tracker_.cluster(*goal);
-    mode_ = "approach";
-    const auto a = approach_target(*grid_, field_, robot, cluster.position, ex.approach);
-    if (a.stop) {
-      mode_ = "done";
-      command.stop = true;
-      command.reason = "goal confirmed and within reach";
-      return command;
-    }
-    no_path_cycles_ = (a.path.empty() || stuck) ? no_path_cycles_ + 1 : 0;
-    if (no_path_cycles_ >= ex.approach.give_up_cycles) {
-      cluster.abandoned = true;
-      no_path_cycles_ = 0;
-      ++stats_.counters["goals_abandoned"];
-    } else if (!a.path.empty()) {
-      path_ = a.path;
-      command.path = a.path;
-      command.reason = "approaching confirmed goal";
-      return command;
-    }
+  const auto decision = approach_confirmed_goal(tracker_, *grid_, field_, robot, stuck, ex.approach, no_path_cycles_);
+  if (decision.abandoned) ++stats_.counters["goals_abandoned"];
+  if (decision.command) {
+    mode_ = decision.command->stop ? "done" : "approach";
+    path_ = decision.command->path;
+    return *decision.command;
   }
 
   mode_ = "explore";

@@ -145,32 +145,13 @@ std::optional<std::vector<Vec2>> SemanticExplorer::path_to_target(const ExploreT
 }
 
 std::optional<Command> SemanticExplorer::goal_command(const Vec2& robot, bool stuck) {
-  const auto goal = tracker_.confirmed(robot);
-  if (!goal) return std::nullopt;
-  auto& cluster = tracker_.cluster(*goal);
-  mode_ = "approach";
-  const auto a =
-      approach_target(*grid_, field_, robot, cluster.position, options_.explorer.approach);
-  Command command;
-  if (a.stop) {
-    mode_ = "done";
-    command.stop = true;
-    command.reason = "goal confirmed and within reach";
-    return command;
-  }
-  // A target the robot cannot get to (no path, or no progress) is abandoned after a while.
-  no_path_cycles_ = (a.path.empty() || stuck) ? no_path_cycles_ + 1 : 0;
-  if (no_path_cycles_ >= options_.explorer.approach.give_up_cycles) {
-    cluster.abandoned = true;
-    no_path_cycles_ = 0;
-    ++stats_.counters["goals_abandoned"];
-    return std::nullopt;
-  }
-  if (a.path.empty()) return std::nullopt;
-  path_ = a.path;
-  command.path = a.path;
-  command.reason = "approaching confirmed goal";
-  return command;
+  const auto decision =
+      approach_confirmed_goal(tracker_, *grid_, field_, robot, stuck, options_.explorer.approach, no_path_cycles_);
+  if (decision.abandoned) ++stats_.counters["goals_abandoned"];
+  if (!decision.command) return std::nullopt;
+  mode_ = decision.command->stop ? "done" : "approach";
+  path_ = decision.command->path;
+  return decision.command;
 }
 
 Command SemanticExplorer::step(const Observation& obs) {

@@ -1,27 +1,9 @@
 // SsrPolicy::snapshot(): what the paper's Figure 5 shows, as plain data for pictures and replays.
 #include "ssr/planning/ssr/ssr_policy.hpp"
 
+#include "ssr/planning/baselines/goal_approach.hpp"
+
 namespace ssr::planning::ssr_planner {
-namespace {
-
-MapSnapshot map_of(const mapping::OccupancyGrid& grid) {
-  MapSnapshot m;
-  m.resolution = grid.resolution();
-  if (grid.max_index().x < grid.min_index().x) return m;
-  m.width = grid.width();
-  m.height = grid.height();
-  m.origin = grid.to_world(grid.min_index()) - Vec2{m.resolution / 2, m.resolution / 2};
-  m.cells.resize(static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height));
-  for (int y = 0; y < m.height; ++y) {
-    for (int x = 0; x < m.width; ++x) {
-      m.cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(m.width) + static_cast<std::size_t>(x)] =
-          static_cast<std::uint8_t>(grid.state({grid.min_index().x + x, grid.min_index().y + y}));
-    }
-  }
-  return m;
-}
-
-}  // namespace
 
 PlannerSnapshot SsrPolicy::snapshot() const {
   PlannerSnapshot s;
@@ -42,7 +24,7 @@ PlannerSnapshot SsrPolicy::snapshot() const {
   for (const auto& [index, region] : subregions_.regions()) {
     if (!region_planner_.record(index)) s.regions.push_back({subregions_.bounds(index), mapping::to_string(region.state), 0.0});
   }
-  s.map = map_of(*grid_);
+  s.map = map_snapshot(*grid_);
   s.mode = mode_;
   return s;
 }
