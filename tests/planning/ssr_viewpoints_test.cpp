@@ -29,6 +29,18 @@ ViewpointParams four_rays() {
   return p;
 }
 
+// Free cells |x|, |y| <= 9 around cell (0, 0), unknown beyond, walls along x = -5 and y = -5.
+OccupancyGrid corner_walls_grid() {
+  OccupancyGrid grid;
+  for (int y = -9; y <= 9; ++y)
+    for (int x = -9; x <= 9; ++x) grid.set_cell({x, y}, CellState::kFree);
+  for (int k = -9; k <= 9; ++k) {
+    grid.set_cell({-5, k}, CellState::kOccupied);
+    grid.set_cell({k, -5}, CellState::kOccupied);
+  }
+  return grid;
+}
+
 TEST(SsrViewpoints, MaxCoverageOfTheRays) {
   EXPECT_EQ(ViewpointEvaluator(four_rays(), 0.1).max_coverage(), 161);
 }
@@ -38,13 +50,7 @@ TEST(SsrViewpoints, CoverageCountsUnknownCellsUntilWallsAndDepth) {
   // Walls at x = -5 and y = -5 block the -x and -y rays. The +x ray meets unknown at cell 10
   // (0.95 m along) and counts cells 10, 11, 12 (0, 0.1, 0.2 m into unknown; 13 is 0.3 m > 0.22):
   // 3 cells; +y likewise: S_cov = 6.
-  OccupancyGrid grid;
-  for (int y = -9; y <= 9; ++y)
-    for (int x = -9; x <= 9; ++x) grid.set_cell({x, y}, CellState::kFree);
-  for (int k = -9; k <= 9; ++k) {
-    grid.set_cell({-5, k}, CellState::kOccupied);
-    grid.set_cell({k, -5}, CellState::kOccupied);
-  }
+  const OccupancyGrid grid = corner_walls_grid();
   // Semantic points: (1, 0) I = 0.5 counts; (0, 1.2) I = 0.1 is not effective; (2, 0) is beyond r = 1.5.
   const SemanticIndex cloud({{{1.0, 0.05}, 0.5, "sink"}, {{0.05, 1.2}, 0.1, "chair"}, {{2.0, 0.05}, 0.9, "towel"}});
   const ViewpointEvaluator eval(four_rays(), 0.1);
@@ -193,13 +199,7 @@ TEST(SsrViewpoints, CameraCoverageModesChooseWhichKnownCellsCount) {
   // The grid of CoverageCountsUnknownCellsUntilWallsAndDepth, with a camera layer that has seen
   // nothing. All-unknown normaliser of the 4 rays (0.22 m deep from the cell centre): cells 0, ±1,
   // ±2 on both axes = 9.
-  OccupancyGrid grid;
-  for (int y = -9; y <= 9; ++y)
-    for (int x = -9; x <= 9; ++x) grid.set_cell({x, y}, CellState::kFree);
-  for (int k = -9; k <= 9; ++k) {
-    grid.set_cell({-5, k}, CellState::kOccupied);
-    grid.set_cell({k, -5}, CellState::kOccupied);
-  }
+  const OccupancyGrid grid = corner_walls_grid();
   const SemanticIndex cloud;
   const CameraCoverage cam(4.0, 1.0, 1);
   ViewpointParams p = four_rays();
