@@ -4,6 +4,7 @@
 
 #include "cli_parse.hpp"
 #include "command.hpp"
+#include "reasoning_flags.hpp"
 #include "ssr/core/file_io.hpp"
 #include "ssr/eval/commands.hpp"
 
@@ -18,6 +19,7 @@ struct Args {
   std::string html;
   int max_steps = 0;
   std::vector<std::string> set;
+  ssr::reasoning::ReasoningOptions reasoning;
 };
 
 void setup(CLI::App& root) {
@@ -31,6 +33,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--html", args->html, "write an HTML replay per episode run into DIR/<planner>/<episode>.html");
   cmd->add_option("--max-steps", args->max_steps, "step budget (default 500)");
   cmd->add_option("--set", args->set, "override: section.key=value (robot, lidar, camera, detector, episode, planner, <planner>)");
+  ssr::cli::add_reasoning_flags(*cmd, args->reasoning);
   cmd->callback([args] {
     ssr::eval::EvalCommand c;
     c.episodes = args->episodes;
@@ -42,6 +45,7 @@ void setup(CLI::App& root) {
     c.html_dir = args->html;
     if (args->max_steps > 0) c.max_steps = args->max_steps;
     c.overrides = args->set;
+    c.reasoning = args->reasoning;
     const auto report = ssr::eval::run_eval_command(c);
     std::printf("%zu run, %zu already done (of %zu in shard %s), %.1f s\n\n%s", report.ran, report.skipped_done,
                 report.planned, ssr::eval::to_string(c.shard).c_str(), report.wall_s,

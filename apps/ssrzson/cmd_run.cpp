@@ -4,6 +4,7 @@
 
 #include "cli_parse.hpp"
 #include "command.hpp"
+#include "reasoning_flags.hpp"
 #include "ssr/eval/commands.hpp"
 
 namespace {
@@ -19,6 +20,7 @@ struct Args {
   int max_steps = 0;
   int figures_every = 25;
   std::vector<std::string> set;
+  ssr::reasoning::ReasoningOptions reasoning;
 };
 
 void setup(CLI::App& root) {
@@ -38,6 +40,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--html", args->html, "also write a self-contained HTML replay of the episode to FILE");
   cmd->add_option("--max-steps", args->max_steps, "step budget (default 500)");
   cmd->add_option("--set", args->set, "override: section.key=value (robot, lidar, camera, detector, episode, planner)");
+  ssr::cli::add_reasoning_flags(*cmd, args->reasoning);
   cmd->callback([args] {
     ssr::eval::RunCommand c;
     c.scene = args->scene;
@@ -49,6 +52,7 @@ void setup(CLI::App& root) {
     c.html = args->html;
     if (args->max_steps > 0) c.max_steps = args->max_steps;
     c.overrides = args->set;
+    c.reasoning = args->reasoning;
     c.figures_every = args->figures_every;
     std::fputs(ssr::eval::run_run_command(c).c_str(), stdout);
   });

@@ -158,6 +158,21 @@ TEST(Harness, RefusesToResumeWithDifferentSettings) {
   EXPECT_THROW(run_harness(make_episodes(2), settings_for({"a"}), options_for(dir, {0, 2}), fake_run), Error);
 }
 
+TEST(RunSettings, ReasoningBackendIsPartOfTheSettings) {
+  auto a = settings_for({"ssr"});
+  auto b = a;
+  b.reasoning = "openai:qwen@http://127.0.0.1:8080/v1";
+  const auto d = a.differences(b);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0], "reasoning backend (kb vs openai:qwen@http://127.0.0.1:8080/v1)");
+  EXPECT_EQ(settings_from_json(settings_to_json(b), "run.json").reasoning, b.reasoning);
+  // A run.json written before the key existed was a kb run.
+  std::string old = settings_to_json(a);
+  old.erase(old.find("  \"reasoning\": \"kb\",\n"), std::string("  \"reasoning\": \"kb\",\n").size());
+  ASSERT_EQ(old.find("reasoning"), std::string::npos) << old;
+  EXPECT_EQ(settings_from_json(old, "run.json").reasoning, "kb");
+}
+
 TEST(Harness, FailedEpisodesAreReportedAndOthersKept) {
   const auto dir = fresh_dir("fail");
   auto flaky = [](const Episode& e, const std::string& p) {

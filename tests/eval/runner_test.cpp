@@ -184,6 +184,21 @@ TEST(RunCommand, WritesPlannerPicturesEveryKCyclesAndAtTheEnd) {
   EXPECT_FALSE(fs::exists(out / "figures"));
 }
 
+TEST(RunCommand, LlmServerDownFallsBackToTheKnowledgeBase) {
+  RunCommand c;
+  c.scene = fixture_path("two_rooms");
+  c.instruction = "Where is the TV?";
+  c.planner = "frontier";
+  c.seed = 2;
+  c.max_steps = 60;
+  c.reasoning.backend = "openai";
+  c.reasoning.llm_url = "http://127.0.0.1:9/v1";  // nothing listens on the discard port
+  c.reasoning.connect_timeout_s = 0.5;
+  c.reasoning.retry_backoff_s = 0.01;
+  const auto text = run_run_command(c);
+  EXPECT_NE(text.find("parsed 'tv_monitor'"), std::string::npos) << text;
+}
+
 TEST(RunCommand, CliRunWritesTheFiles) {
   if (!fs::exists(SSR_CLI_PATH)) GTEST_SKIP() << "ssrzson not built at " << SSR_CLI_PATH;
   const fs::path out = fs::temp_directory_path() / ("ssr_cli_run_" + std::to_string(::getpid()));

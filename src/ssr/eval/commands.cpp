@@ -34,7 +34,11 @@ std::string stored_scene_path(const fs::path& scene, const fs::path& episodes_fi
   return rel.empty() ? fs::absolute(scene).string() : rel.string();
 }
 
-std::shared_ptr<reasoning::Reasoner> default_reasoner() { return reasoning::make_reasoner(reasoning::ReasoningOptions{}); }
+// What run.json records of the reasoning options: the parts that change the answers.
+std::string reasoning_label(const reasoning::ReasoningOptions& o) {
+  if (o.backend == "openai") return "openai:" + o.llm_model + "@" + o.llm_url;
+  return o.knowledge_dir.empty() ? o.backend : o.backend + ":" + o.knowledge_dir;
+}
 
 }  // namespace
 
@@ -94,7 +98,7 @@ std::string run_run_command(const RunCommand& command) {
   const auto overrides = Overrides::parse(command.overrides);
   const auto options = run_options_from(overrides, command.max_steps, true);
   const SceneTruth truth(sim::load_scene(command.scene));
-  auto reasoner = default_reasoner();
+  auto reasoner = reasoning::make_reasoner(command.reasoning);
   const std::string category = parse_goal_category(*reasoner, command.instruction);
   if (category.empty()) throw Error("--instruction \"" + command.instruction + "\": names no object the planner knows");
 
@@ -156,7 +160,7 @@ HarnessReport run_eval_command(const EvalCommand& command) {
   const auto overrides = Overrides::parse(command.overrides);
   const auto options = run_options_from(overrides, command.max_steps, !command.html_dir.empty());
   // Fail fast on an unknown planner or a bad planner config, before any episode runs.
-  auto reasoner = default_reasoner();
+  auto reasoner = reasoning::make_reasoner(command.reasoning);
   std::map<std::string, PlannerSpec> specs;
   for (const auto& name : command.planners) {
     specs[name] = PlannerSpec{name, overrides.planner_config(name), reasoner};
@@ -173,6 +177,7 @@ HarnessReport run_eval_command(const EvalCommand& command) {
   YAML::Emitter detector_yaml;
   detector_yaml << embedded_config_yaml("detector.yaml");
   settings.detector_config_hash = content_hash(detector_yaml.c_str());
+  settings.reasoning = reasoning_label(command.reasoning);
 
   HarnessOptions harness;
   harness.out_dir = command.out;

@@ -35,6 +35,7 @@ struct RunCommand {
   std::optional<int> max_steps;
   std::vector<std::string> overrides;
   int figures_every = 25;         ///< with `out`: a Figure-5 picture every this many cycles (0 = none)
+  reasoning::ReasoningOptions reasoning;  ///< parsing and relevance backend (default: embedded kb)
 };
 /// Runs one episode, writes DIR/trajectory.json, DIR/topdown.png and DIR/figures/cycle_NNNN.png;
 /// returns the printed text.
@@ -49,6 +50,7 @@ struct EvalCommand {
   std::filesystem::path html_dir;  ///< non-empty: an HTML replay per episode run, html_dir/<planner>/<id>.html
   std::vector<std::string> overrides;
   std::optional<int> max_steps;
+  reasoning::ReasoningOptions reasoning;  ///< parsing and relevance backend, shared by all workers
 };
 /// Runs the harness with the real runner, then rewrites DIR's summary.json/summary.md and plots
 /// with bootstrap intervals (report.hpp); returns the harness report.

@@ -48,6 +48,7 @@ std::vector<std::string> RunSettings::differences(const RunSettings& o) const {
   if (overrides != o.overrides) d.push_back("--set overrides (" + join(overrides) + " vs " + join(o.overrides) + ")");
   if (max_steps != o.max_steps) d.push_back("max_steps (" + std::to_string(max_steps) + " vs " + std::to_string(o.max_steps) + ")");
   if (detector_config_hash != o.detector_config_hash) d.push_back("detector config");
+  if (reasoning != o.reasoning) d.push_back("reasoning backend (" + reasoning + " vs " + o.reasoning + ")");
   return d;
 }
 
@@ -61,6 +62,7 @@ std::string settings_to_json(const RunSettings& s) {
   j["overrides"] = s.overrides;
   j["max_steps"] = s.max_steps;
   j["detector_config_hash"] = s.detector_config_hash;
+  j["reasoning"] = s.reasoning;
   Json shards = Json::array();
   for (const auto& sh : s.shards) shards.push_back(to_string(sh));
   j["shards"] = shards;
@@ -79,6 +81,7 @@ RunSettings settings_from_json(const std::string& text, const std::string& sourc
     s.overrides = j.at("overrides").get<std::vector<std::string>>();
     s.max_steps = j.at("max_steps").get<int>();
     s.detector_config_hash = j.at("detector_config_hash").get<std::string>();
+    s.reasoning = j.value("reasoning", std::string("kb"));  // run.json files before the key: kb
     for (const auto& sh : j.at("shards")) s.shards.push_back(parse_shard(sh.get<std::string>()));
     return s;
   } catch (const Json::exception& e) {

@@ -31,6 +31,7 @@ struct RunSettings {
   std::vector<std::string> overrides;    ///< --set assignments, in the order given
   int max_steps = 500;
   std::string detector_config_hash;      ///< content hash of the detector YAML used
+  std::string reasoning = "kb";          ///< reasoning backend: "kb", "kb:<dir>", "openai:<model>@<url>"
   std::vector<ShardSpec> shards;         ///< the slice(s) this directory holds (several after merge)
 
   /// Human-readable list of differences in everything but shards and episodes_file; empty = same.
