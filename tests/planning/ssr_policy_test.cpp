@@ -214,6 +214,34 @@ TEST(SsrPolicy, SnapshotHasTheFigureFiveLayers) {
   EXPECT_FALSE(s.regions.empty());
 }
 
+TEST(SsrPolicy, SemanticsOffIsExactlyTare) {
+  // A world with a related object in view (the mini world's sink next to the toilet target).
+  MiniWorld world = room_with_exit();
+  world.target = Vec3{10.0, 0.0, 0.4};
+  YAML::Node config;
+  apply_override(config, "use_semantics=false");
+  apply_override(config, "lambda2=0");
+  PolicyContext off;
+  off.config = config;
+  off.seed = 5;
+  PolicyContext plain;
+  plain.seed = 5;
+  auto a = make_policy("ssr", off);
+  auto b = make_policy("tare", plain);
+  a->reset({"toilet", "x"});
+  b->reset({"toilet", "x"});
+  Pose2 pa{-1.5, 0.5, 0.0}, pb = pa;
+  for (int k = 0; k < 60; ++k) {
+    const Command ca = a->step(world.observe(0.5 * k, pa));
+    const Command cb = b->step(world.observe(0.5 * k, pb));
+    ASSERT_EQ(ca.path, cb.path) << "cycle " << k;
+    ASSERT_EQ(ca.reason, cb.reason) << "cycle " << k;
+    if (ca.stop) break;
+    pa = drive(pa, ca.path);
+    pb = drive(pb, cb.path);
+  }
+}
+
 TEST(SsrPolicy, SameSeedSameCommands) {
   const MiniWorld world = room_with_exit();
   PolicyContext ctx;
