@@ -92,7 +92,7 @@ void BM_OracleEpisode(benchmark::State& state) {
   const auto episodes = eval::generate_episodes({{truth, "house.json", "h"}}, gen).episodes;
   std::size_t i = 0, steps = 0;
   for (auto _ : state) {
-    const auto run = eval::run_episode(*truth, episodes[i++ % episodes.size()], {"oracle", {}, nullptr}, {});
+    const auto run = eval::run_episode(*truth, episodes[i++ % episodes.size()], {"oracle", {}, nullptr, "oracle"}, {});
     steps += static_cast<std::size_t>(run.result.metrics.steps);
   }
   state.counters["steps"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);

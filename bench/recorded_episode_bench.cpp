@@ -51,7 +51,7 @@ Recording record(const std::shared_ptr<reasoning::Reasoner>& reasoner) {
   Recording best;
   for (const auto& e : episodes) {
     Recorder recorder;
-    eval::run_episode(*truth, e, {"ssr", YAML::Node(), reasoner}, eval::RunOptions{}, &recorder);
+    eval::run_episode(*truth, e, {"ssr", YAML::Node(), reasoner, "ssr"}, eval::RunOptions{}, &recorder);
     if (recorder.obs.size() > best.obs.size()) {
       best.obs = std::move(recorder.obs);
       best.goal = {e.goal_category, e.instruction};

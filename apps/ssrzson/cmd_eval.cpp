@@ -26,7 +26,10 @@ void setup(CLI::App& root) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = root.add_subcommand("eval", "Benchmark planners on an episode file");
   cmd->add_option("--episodes", args->episodes, "episodes file (JSONL) from `ssrzson episodes`")->required();
-  cmd->add_option("--planners", args->planners, "comma-separated planners, e.g. frontier,random,oracle")->required();
+  cmd->add_option("--planners", args->planners,
+                  "comma-separated planners, e.g. ssr,tare,frontier,oracle; a variant is base+key=value+..., "
+                  "e.g. ssr+lambda2=0+use_coverage_memory=false, and is named so in the results")
+      ->required();
   cmd->add_option("--jobs", args->jobs, "worker threads (default: all cores)");
   cmd->add_option("--shard", args->shard, "evaluate slice k/n (0-based), e.g. $SLURM_ARRAY_TASK_ID/8")->capture_default_str();
   cmd->add_option("--out", args->out, "output directory (rerun with the same one to resume)")->required();

@@ -29,7 +29,7 @@ inline ReplayFixture make_replay_fixture(int max_steps = 60) {
   options.max_steps = max_steps;
   options.record_steps = true;
   static auto reasoner = reasoning::make_reasoner();
-  const PlannerSpec spec{"frontier", YAML::Node(), reasoner};
+  const PlannerSpec spec{"frontier", YAML::Node(), reasoner, "frontier"};
   f.run = run_episode(*f.truth, f.episode, spec, options, &f.recorder);
   return f;
 }

@@ -24,7 +24,7 @@ std::string fixture_path(const std::string& name) {
 
 PlannerSpec spec(const std::string& name) {
   static auto reasoner = reasoning::make_reasoner();
-  return {name, YAML::Node(), reasoner};
+  return {name, YAML::Node(), reasoner, name};
 }
 
 std::vector<Episode> episodes_for(const std::shared_ptr<const SceneTruth>& truth, int n, std::uint64_t seed) {
@@ -197,6 +197,46 @@ TEST(RunCommand, LlmServerDownFallsBackToTheKnowledgeBase) {
   c.reasoning.retry_backoff_s = 0.01;
   const auto text = run_run_command(c);
   EXPECT_NE(text.find("parsed 'tv_monitor'"), std::string::npos) << text;
+}
+
+TEST(PlannerVariant, ParsesBaseAndAssignments) {
+  const auto v = parse_planner_variant("ssr+lambda2=0+use_coverage_memory=false");
+  EXPECT_EQ(v.base, "ssr");
+  EXPECT_EQ(v.label, "ssr+lambda2=0+use_coverage_memory=false");
+  EXPECT_EQ(v.assignments, (std::vector<std::string>{"lambda2=0", "use_coverage_memory=false"}));
+  EXPECT_TRUE(parse_planner_variant("frontier").assignments.empty());
+  EXPECT_THROW(parse_planner_variant("ssr+lambda2"), Error);
+  EXPECT_THROW(parse_planner_variant("+lambda2=0"), Error);
+  EXPECT_THROW(parse_planner_variant("ssr+=3"), Error);
+}
+
+TEST(EvalCommand, VariantsAreNamedInResultsAndReports) {
+  const fs::path dir = fs::temp_directory_path() / ("ssr_eval_variants_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto truth = std::make_shared<const SceneTruth>(sim::load_scene(fixture_path("two_rooms")));
+  auto episodes = episodes_for(truth, 2, 3);
+  for (auto& e : episodes) e.scene = fixture_path("two_rooms");
+  write_episodes(dir / "episodes.jsonl", episodes);
+  EvalCommand c;
+  c.episodes = dir / "episodes.jsonl";
+  c.planners = {"ssr", "ssr+lambda2=0+use_coverage_memory=false"};
+  c.jobs = 1;
+  c.out = dir / "out";
+  c.max_steps = 40;
+  const auto report = run_eval_command(c);
+  EXPECT_EQ(report.ran, 4u);
+  const auto lines = read_file(dir / "out" / "episodes.jsonl");
+  EXPECT_NE(lines.find("\"planner\":\"ssr+lambda2=0+use_coverage_memory=false\""), std::string::npos);
+  EXPECT_NE(read_file(dir / "out" / "summary.md").find("| ssr+lambda2=0+use_coverage_memory=false |"),
+            std::string::npos);
+  // A misspelt key in a variant fails before any episode runs; so does a repeated entry.
+  c.out = dir / "bad";
+  c.planners = {"ssr+lambdaa2=0"};
+  EXPECT_THROW(run_eval_command(c), Error);
+  c.planners = {"ssr", "ssr"};
+  EXPECT_THROW(run_eval_command(c), Error);
+  EXPECT_FALSE(fs::exists(dir / "bad" / "episodes.jsonl"));
 }
 
 TEST(RunCommand, CliRunWritesTheFiles) {

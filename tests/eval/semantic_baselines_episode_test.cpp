@@ -28,7 +28,7 @@ Tally run_small_houses(const std::string& planner) {
     o.per_scene = 2;
     o.seed = seed * 31 + 1;
     for (const auto& e : generate_episodes({{truth, "house.json", "h"}}, o).episodes) {
-      const auto run = run_episode(*truth, e, {planner, YAML::Node(), reasoner}, RunOptions{});
+      const auto run = run_episode(*truth, e, {planner, YAML::Node(), reasoner, planner}, RunOptions{});
       t.success += run.result.metrics.success ? 1 : 0;
       t.spl += run.result.metrics.spl;
       ++t.episodes;

@@ -13,7 +13,7 @@ namespace {
 
 PlannerSpec ssr_spec(const std::string& name) {
   static auto reasoner = reasoning::make_reasoner();
-  return {name, YAML::Node(), reasoner};
+  return {name, YAML::Node(), reasoner, name};
 }
 
 struct Tally {

@@ -125,7 +125,7 @@ std::string run_run_command(const RunCommand& command) {
   }
   episode.geodesic_distance = field->distance(episode.start.position());
 
-  PlannerSpec spec{command.planner, overrides.planner_config(command.planner), reasoner};
+  PlannerSpec spec{command.planner, overrides.planner_config(command.planner), reasoner, command.planner};
   ReplayRecorder recorder;
   std::unique_ptr<FigureRecorder> figures;
   StepObservers observers;
@@ -162,9 +162,14 @@ HarnessReport run_eval_command(const EvalCommand& command) {
   // Fail fast on an unknown planner or a bad planner config, before any episode runs.
   auto reasoner = reasoning::make_reasoner(command.reasoning);
   std::map<std::string, PlannerSpec> specs;
-  for (const auto& name : command.planners) {
-    specs[name] = PlannerSpec{name, overrides.planner_config(name), reasoner};
-    if (name != "oracle") planning::make_policy(name, {specs[name].config, reasoner, 0});
+  for (const auto& entry : command.planners) {
+    const auto variant = parse_planner_variant(entry);
+    if (specs.count(variant.label)) throw Error("eval: planner '" + entry + "' is listed twice");
+    YAML::Node config = overrides.planner_config(variant.base);
+    for (const auto& assignment : variant.assignments) apply_override(config, assignment);
+    specs[variant.label] = PlannerSpec{variant.base, config, reasoner, variant.label};
+    if (variant.base == "oracle" && !variant.assignments.empty()) throw Error("eval: the oracle has no options");
+    if (variant.base != "oracle") planning::make_policy(variant.base, {config, reasoner, 0});
   }
 
   RunSettings settings;

@@ -90,6 +90,27 @@ YAML::Node Overrides::planner_config(const std::string& planner) const {
   return config;
 }
 
+PlannerVariant parse_planner_variant(const std::string& entry) {
+  PlannerVariant v;
+  v.label = entry;
+  std::size_t start = 0;
+  for (;;) {
+    const auto plus = entry.find('+', start);
+    const std::string part = entry.substr(start, plus == std::string::npos ? std::string::npos : plus - start);
+    if (start == 0) {
+      v.base = part;
+    } else if (part.find('=') == std::string::npos || part.front() == '=') {
+      throw Error("planner '" + entry + "': '" + part + "' is not key=value (variants are base+key=value+...)");
+    } else {
+      v.assignments.push_back(part);
+    }
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
+  if (v.base.empty()) throw Error("planner '" + entry + "': no planner name before '+'");
+  return v;
+}
+
 std::string parse_goal_category(reasoning::Reasoner& reasoner, const std::string& instruction) {
   try {
     return reasoner.parse(instruction).category;
@@ -105,7 +126,7 @@ EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const Pl
   const auto wall_start = std::chrono::steady_clock::now();
   EpisodeRun run;
   auto& r = run.result;
-  r.planner = planner.name;
+  r.planner = planner.label.empty() ? planner.name : planner.label;
   r.episode_id = episode.id;
   r.scene = episode.scene;
   r.goal_category = episode.goal_category;

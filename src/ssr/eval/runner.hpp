@@ -52,10 +52,22 @@ struct Overrides {
 };
 
 /// What a policy is made from, besides the episode.
+/// One entry of `eval --planners`: a planner, optionally a variant with its own config assignments,
+/// written `base+key=value+key=value` (e.g. `ssr+lambda2=0+use_coverage_memory=false`). The entry as
+/// written is the label that names the variant in results and reports.
+struct PlannerVariant {
+  std::string base;
+  std::vector<std::string> assignments;  ///< "key=value", applied after the --set overrides
+  std::string label;
+};
+/// Throws ssr::Error naming the entry when the base is empty or an assignment has no '='.
+PlannerVariant parse_planner_variant(const std::string& entry);
+
 struct PlannerSpec {
   std::string name;                                ///< "oracle" or a registered planner
   YAML::Node config;                               ///< planner options (may be null)
   std::shared_ptr<reasoning::Reasoner> reasoner;   ///< parses instructions; shared, thread-safe
+  std::string label;                               ///< name in results and reports (empty = name)
 };
 
 struct StepRecord {
