@@ -277,22 +277,21 @@ std::optional<Command> SsrPolicy::keep_commitment(const std::optional<mapping::R
   auto path = field_.path_to(*grid_, grid_->to_index(goal));
   if (!path) return std::nullopt;
   ++stats_.counters["goals_kept"];
-  const auto region = goal_region_;
-  Command c = follow(std::move(*path), goal, why, "explore", goal_kind_);
-  goal_region_ = region;
-  return c;
+  return follow(std::move(*path), goal, why, "explore", goal_kind_);
 }
 
-std::optional<Command> SsrPolicy::approach(const Vec2& robot) {
+std::optional<CellIndex> SsrPolicy::approach_cell(const Vec2& object) const {
+  if (!field_.valid()) return std::nullopt;
+  // A little inside approach_distance, so the waypoint tolerance cannot leave the robot outside.
+  const double inner = std::max(0.0, options_.approach_distance - grid_->resolution());
+  return field_.nearest_reached([&](const CellIndex& c) { return distance(grid_->to_world(c), object) <= inner; });
+}
+
+std::optional<Command> SsrPolicy::approach() {
   const auto index = goals_.confirmed_index();
   if (!index) return std::nullopt;
-  const auto target = goals_.objects()[*index];
-  const Vec2 goal = target.position.xy();
-  const double inner = std::max(0.0, options_.approach_distance - grid_->resolution());
-  const auto cell = field_.valid() ? field_.nearest_reached([&](const CellIndex& c) {
-    return distance(grid_->to_world(c), goal) <= inner;
-  }) : std::nullopt;
-  if (cell) {
+  const Vec2 goal = goals_.objects()[*index].position.xy();
+  if (const auto cell = approach_cell(goal)) {
     if (auto path = field_.path_to(*grid_, *cell)) {
       approach_failures_ = 0;
       ++stats_.counters["approach_plans"];
@@ -305,7 +304,6 @@ std::optional<Command> SsrPolicy::approach(const Vec2& robot) {
     approach_failures_ = 0;
     ++stats_.counters["targets_abandoned"];
   }
-  (void)robot;
   return std::nullopt;
 }
 
@@ -318,11 +316,7 @@ std::optional<Command> SsrPolicy::verify_sighting(const Vec2& robot, double max_
   if (!cand) return std::nullopt;
   const Vec2 goal = goals_.objects()[*cand].position.xy();
   const bool arrived = distance(robot, goal) <= options_.approach_distance;
-  const double inner = std::max(0.0, options_.approach_distance - grid_->resolution());
-  const auto cell = field_.valid() && !arrived ? field_.nearest_reached([&](const CellIndex& c) {
-    return distance(grid_->to_world(c), goal) <= inner;
-  }) : std::nullopt;
-  if (cell) {
+  if (const auto cell = arrived ? std::nullopt : approach_cell(goal)) {
     const auto d = field_.distance(*cell);
     if (d && *d > max_distance) return std::nullopt;  // too far to check now
     if (auto path = field_.path_to(*grid_, *cell)) {
@@ -349,7 +343,7 @@ Command SsrPolicy::plan(const Observation& obs) {
   field_.compute(*grid_, robot, df);
   add_ms("distance_field", t);
 
-  if (auto a = approach(robot)) return *a;
+  if (auto a = approach()) return *a;
   if (auto v = verify_sighting(robot, options_.verify_distance, false)) return *v;
 
   // (2) viewpoints in the local horizon.

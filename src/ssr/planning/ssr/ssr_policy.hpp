@@ -57,7 +57,9 @@ class SsrPolicy final : public Policy {
 
  private:
   Command plan(const Observation& obs);
-  std::optional<Command> approach(const Vec2& robot);
+  std::optional<Command> approach();
+  /// The nearest reachable cell within approach_distance of `object`, if any.
+  std::optional<CellIndex> approach_cell(const Vec2& object) const;
   std::optional<Command> verify_sighting(const Vec2& robot, double max_distance, bool last_resort);
   bool blocked(const Vec2& p) const;
   void prune_path(const Vec2& robot);
