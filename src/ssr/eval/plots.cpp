@@ -188,13 +188,19 @@ void bar_panel(Chart& chart, const Chart::Panel& p, const std::vector<std::strin
                int label_digits) {
   chart.axes(p, y_label, "", tick_digits);
   const double group = (p.x1 - p.x0) / std::max<std::size_t>(1, names.size());
+  // Names wider than their bar slot go on two staggered rows (each then has two slots of room),
+  // shrunk further if even that is not enough (long variant names such as ssr+lambda2=0).
+  bool stagger = false;
+  for (const auto& n : names) stagger = stagger || chart.text_width(n, 13) > 0.95 * group;
+  const double room = (stagger ? 2.0 : 1.0) * 0.95 * group;
   for (std::size_t k = 0; k < names.size(); ++k) {
     const double cx = p.x0 + group * (k + 0.5);
     const double half = group * kBarFill / 2;
     const auto& v = values[k];
     chart.rect(cx - half, p.y_px(scale * v.estimate), cx + half, p.y1, planner_color(k));
     if (v.n > 0) chart.error_bar(cx, p.y_px(scale * v.lo), p.y_px(scale * v.hi));
-    chart.text(cx, p.y1 + 16, names[k], Chart::kCenter, 13);
+    const double size = std::max(7.0, std::min(13.0, 13.0 * room / std::max(1.0, chart.text_width(names[k], 13))));
+    chart.text(cx, p.y1 + (stagger && k % 2 == 1 ? 32 : 16), names[k], Chart::kCenter, size);
     chart.text(cx, p.y_px(scale * v.hi) - 12, fixed(scale * v.estimate, label_digits), Chart::kCenter, 12, true);
   }
 }
