@@ -57,6 +57,8 @@ void register_policy(PolicyInfo info);
 /// All registered planners, sorted by name. The built-in ones are registered on first use.
 std::vector<PolicyInfo> registered_policies();
 /// Makes a planner by name; throws ssr::Error naming the known planners if `name` is unknown.
+/// The planner behind an ObservationGuard (observation_guard.hpp): malformed observations are
+/// refused or filtered before they reach it.
 std::unique_ptr<Policy> make_policy(const std::string& name, const PolicyContext& context);
 
 }  // namespace ssr::planning

@@ -4,6 +4,7 @@
 #include "ssr/core/config.hpp"
 #include "ssr/core/error.hpp"
 #include "ssr/planning/builtin_policies.hpp"
+#include "ssr/planning/observation_guard.hpp"
 #include "ssr/planning/policy.hpp"
 
 namespace ssr::planning {
@@ -64,7 +65,7 @@ std::unique_ptr<Policy> make_policy(const std::string& name, const PolicyContext
     for (const auto& n : known) message += " " + n;
     throw Error(message);
   }
-  return factory(context);
+  return std::make_unique<ObservationGuard>(factory(context));
 }
 
 }  // namespace ssr::planning
