@@ -5,6 +5,11 @@
 #include "ssr/core/error.hpp"
 
 namespace ssr::planning {
+namespace {
+
+bool valid_detection(const Detection& d) { return is_finite(d.position) && d.confidence >= 0 && d.confidence <= 1; }
+
+}  // namespace
 
 ObservationGuard::ObservationGuard(std::unique_ptr<Policy> inner) : inner_(std::move(inner)) {
   if (!inner_) throw Error("ObservationGuard: no planner to guard");
@@ -22,7 +27,7 @@ Command ObservationGuard::step(const Observation& obs) {
   }
   bool clean = true;
   for (const auto& p : obs.lidar_world) clean = clean && is_finite(p);
-  for (const auto& d : obs.detections) clean = clean && is_finite(d.position) && d.confidence >= 0 && d.confidence <= 1;
+  for (const auto& d : obs.detections) clean = clean && valid_detection(d);
   if (clean) return inner_->step(obs);
   Observation filtered;
   filtered.time = obs.time;
@@ -33,7 +38,7 @@ Command ObservationGuard::step(const Observation& obs) {
     else ++dropped_points_;
   }
   for (const auto& d : obs.detections) {
-    if (is_finite(d.position) && d.confidence >= 0 && d.confidence <= 1) filtered.detections.push_back(d);
+    if (valid_detection(d)) filtered.detections.push_back(d);
     else ++dropped_detections_;
   }
   return inner_->step(filtered);

@@ -26,9 +26,7 @@ SemanticFrontierOptions read_semantic_frontier_options(const YAML::Node& config,
   reader.get("w_sem", o.w_sem);
   reader.get("w_dist", o.w_dist);
   reader.get("distance_scale", o.distance_scale);
-  reader.get("semantic_radius", o.semantic.radius);
-  reader.get("semantic_sigma", o.semantic.sigma);
-  reader.get("semantic_distance_weighted", o.semantic.distance_weighted);
+  read_semantic_score_params(reader, o.semantic);
   reader.finish();
   std::string error;
   if (!o.is_valid(&error)) throw Error(source + ": " + error);

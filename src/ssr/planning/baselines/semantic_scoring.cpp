@@ -20,6 +20,12 @@ bool SemanticScoreParams::is_valid(std::string* error) const {
   return true;
 }
 
+void read_semantic_score_params(ConfigReader& reader, SemanticScoreParams& params) {
+  reader.get("semantic_radius", params.radius);
+  reader.get("semantic_sigma", params.sigma);
+  reader.get("semantic_distance_weighted", params.distance_weighted);
+}
+
 double semantic_score(const mapping::SemanticCloud& cloud, const std::vector<Vec2>& positions,
                       const SemanticScoreParams& params) {
   if (positions.empty() || cloud.empty()) return 0;

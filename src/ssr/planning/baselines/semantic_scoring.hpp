@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ssr/core/config.hpp"
 #include "ssr/core/geometry.hpp"
 #include "ssr/core/types.hpp"
 #include "ssr/mapping/semantic_cloud.hpp"
@@ -27,6 +28,9 @@ struct SemanticScoreParams {
   double sigma = 1.0;             ///< σ of the distance weight [m]
   bool is_valid(std::string* error) const;
 };
+
+/// Reads keys semantic_radius, semantic_sigma, semantic_distance_weighted into `params`.
+void read_semantic_score_params(ConfigReader& reader, SemanticScoreParams& params);
 
 /// max over cloud points p with d(p) = min_i |p.xy - positions[i]| <= radius of relevance(p)·w(d);
 /// 0 with no such point or no positions. Uses the label relevance I_target (not α·confidence):

@@ -251,14 +251,14 @@ std::optional<Command> SsrPolicy::keep_commitment(const std::optional<mapping::R
                                                   bool local_work) {
   if (!options_.commit_to_goal || !path_goal_ || mode_ != "explore" || blocked(*path_goal_)) return std::nullopt;
   const Vec2 goal = *path_goal_;
-  const bool worthless = options_.use_coverage_memory &&
-                         subregions_.state(subregions_.region_of(goal)) == mapping::RegionState::kWorthless;
   std::string why;
   switch (goal_kind_) {
     case GoalKind::kViewpoint: {
-      if (options_.focus_target_region && target && !(subregions_.region_of(goal) == *target)) return std::nullopt;
+      const auto region = subregions_.region_of(goal);
+      if (options_.focus_target_region && target && !(region == *target)) return std::nullopt;
+      if (options_.use_coverage_memory && subregions_.state(region) == mapping::RegionState::kWorthless) return std::nullopt;
       const Viewpoint v = evaluator().evaluate(*grid_, &camera_, semantic_.index(), goal);
-      if (worthless || v.coverage < options_.min_coverage_cells) return std::nullopt;
+      if (v.coverage < options_.min_coverage_cells) return std::nullopt;
       why = "local tour: keep viewpoint " + fmt_point(goal) + " (" + std::to_string(v.coverage) + " cells to see)";
       break;
     }
@@ -360,7 +360,7 @@ Command SsrPolicy::plan(const Observation& obs) {
   for (const auto i : viewpoints_.final) {
     const Vec2 p = viewpoints_.sampled[i].position;
     if (options_.use_coverage_memory && subregions_.state(subregions_.region_of(p)) == mapping::RegionState::kWorthless) continue;
-    if (distance(p, robot) <= options_.viewpoint_reached || blocked(p) || !field_.distance_to(p)) continue;
+    if (distance(p, robot) <= options_.viewpoint_reached || blocked(p)) continue;  // reachable by sampling
     stops.push_back(p);
   }
   add_ms("viewpoints", t);

@@ -97,10 +97,16 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
   max_coverage_ = std::max<int>(1, static_cast<int>(cells.size()));
 }
 
+double ViewpointEvaluator::coverage_term(int coverage) const {
+  return std::min(1.0, static_cast<double>(coverage) / max_coverage_);
+}
+
+double ViewpointEvaluator::semantic_term(int semantic_count) const {
+  return std::min(1.0, semantic_count / params_.semantic_saturation);
+}
+
 double ViewpointEvaluator::score(int coverage, int semantic_count) const {
-  const double cov = std::min(1.0, static_cast<double>(coverage) / max_coverage_);
-  const double sem = std::min(1.0, semantic_count / params_.semantic_saturation);
-  return params_.lambda1 * cov + params_.lambda2 * sem;
+  return params_.lambda1 * coverage_term(coverage) + params_.lambda2 * semantic_term(semantic_count);
 }
 
 Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const CameraCoverage* camera,
@@ -128,9 +134,9 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
     std::sort(out.semantic_ids.begin(), out.semantic_ids.end());
   }
   out.semantic_count = static_cast<int>(out.semantic_ids.size());
-  out.coverage_term = std::min(1.0, static_cast<double>(out.coverage) / max_coverage_);
-  out.semantic_term = std::min(1.0, out.semantic_count / params_.semantic_saturation);
-  out.score = params_.lambda1 * out.coverage_term + params_.lambda2 * out.semantic_term;
+  out.coverage_term = coverage_term(out.coverage);
+  out.semantic_term = semantic_term(out.semantic_count);
+  out.score = score(out.coverage, out.semantic_count);
   return out;
 }
 

@@ -88,6 +88,8 @@ class ViewpointEvaluator {
                      const Vec2& v) const;
   /// S_viewpoint from the two raw counts.
   double score(int coverage, int semantic_count) const;
+  double coverage_term(int coverage) const;        ///< min(1, S_cov / S_cov,max)
+  double semantic_term(int semantic_count) const;  ///< min(1, S_sem-density / saturation)
   /// Stage 1 + stage 2 over `sampled` (fills screened, weighted and final).
   void screen(ViewpointSet& set) const;
 
