@@ -62,6 +62,14 @@ density_over_instances: false       # S_sem-density counts object instances (sam
 instance_radius: 1.0         # points of one label within this of an instance's strongest point belong to it [m]
 region_score_as_written: false      # S̄_C = Σ_{v∈C} (S_viewpoint(v) + w·S̄_v) unnormalised (false: our reading, §3)
 
+# --- further ideas (issue 11, docs/planner.md §11); all off = the defaults ---
+semantic_gain: false         # S_viewpoint = S_cov·(λ1 + λ2·S_sem-density): semantics scale what a viewpoint reveals, never replace it
+context_check: false         # a target sighting with no related object near it (out of place) is trusted only after a close look
+context_radius: 2.0          # related objects within this of a sighting are its context [m]
+context_threshold: 0.3       # highest relevance among them below this = out of place; 1 = every sighting needs a close look
+close_look_distance: 2.0     # sightings from at most this far are close looks (confirmations of them needed) [m]
+region_evidence: false       # region semantic score = 1 − Π(1 − r) over the distinct related labels seen in it (room-type evidence adds up)
+
 # --- semantic cloud (§III-B) ---
 semantic_alpha: 0.2          # α in P = {(x, y, z, max(α·S_s, I_target))}: S_s detection confidence, I_target label relevance
 

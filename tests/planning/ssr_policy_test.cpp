@@ -24,6 +24,8 @@ struct MiniWorld {
   double lidar_range = 15.0;
   double camera_range = 4.5;  // at least the planner's sensor_range (4 m)
   double camera_fov = 87.0 * M_PI / 180.0;
+  bool sink_beside_target = true;  ///< the target's context: a related object next to it
+  std::string label_up_close;      ///< a look-alike: within 2.5 m the detector names it this
 
   // Distance along the ray from p in direction d to the nearest wall (or infinity).
   double cast(const Vec2& p, const Vec2& d) const {
@@ -57,8 +59,9 @@ struct MiniWorld {
       const Vec2 v = target->xy() - pose.position();
       const double ang = std::fabs(wrap_angle(std::atan2(v.y, v.x) - pose.yaw));
       if (v.norm() <= camera_range && ang <= camera_fov / 2 && cast(pose.position(), v / v.norm()) > v.norm()) {
-        o.detections.push_back({"toilet", 0.9, *target, 400});
-        o.detections.push_back({"sink", 0.8, *target + Vec3{0.5, 0, 0}, 200});
+        const bool close = v.norm() <= 2.5 && !label_up_close.empty();
+        o.detections.push_back({close ? label_up_close : "toilet", 0.9, *target, 400});
+        if (sink_beside_target) o.detections.push_back({"sink", 0.8, *target + Vec3{0.5, 0, 0}, 200});
       }
     }
     return o;
@@ -264,7 +267,10 @@ TEST(SsrPolicy, PaperSwitchesSetOffAreTheDefaults) {
   YAML::Node config;
   for (const char* kv : {"dynamic_lambdas=false", "density_over_instances=false", "semantic_activation=false",
                          "region_score_as_written=false", "lambda_semantic_saturation=5", "instance_radius=0.3",
-                         "semantic_activation_threshold=0.1", "activation_persistence_cycles=1"}) {
+                         "semantic_activation_threshold=0.1", "activation_persistence_cycles=1",
+                         // ... and the three further ideas of §11
+                         "semantic_gain=false", "context_check=false", "region_evidence=false",
+                         "context_radius=0.5", "context_threshold=0.9", "close_look_distance=0.5"}) {
     apply_override(config, kv);
   }
   PolicyContext off;
@@ -290,7 +296,8 @@ TEST(SsrPolicy, PaperSwitchesSetOffAreTheDefaults) {
 TEST(SsrPolicy, EachPaperSwitchStillLeavesByTheOnlyExitAndIsDeterministic) {
   const MiniWorld world = room_with_exit();
   for (const char* kv : {"dynamic_lambdas=true", "density_over_instances=true", "semantic_activation=true",
-                         "region_score_as_written=true"}) {
+                         "region_score_as_written=true", "semantic_gain=true", "context_check=true",
+                         "region_evidence=true"}) {
     YAML::Node config;
     apply_override(config, kv);
     PolicyContext ctx;
@@ -366,6 +373,57 @@ TEST(SsrPolicy, VerifiesASingleSightingThenRejectsItOnArrival) {
   }
   EXPECT_EQ(policy->stats().counters["candidates_rejected"], 1);
   EXPECT_EQ(c.reason.find("verify"), std::string::npos) << c.reason;  // exploring again
+}
+
+// context_check (docs/planner.md §11.2) on a look-alike: from afar a laundry hamper reads "toilet",
+// from within 2.5 m "laundry_hamper". Out of place (no sink beside it), it needs a close look, and the
+// close look rejects it; with the sink beside it, it is trusted from afar, as without the check.
+struct LookAlikeRun {
+  RunResult run;
+  long long rejected = 0;  ///< candidates_rejected
+};
+
+LookAlikeRun run_look_alike(bool context_check, bool sink, const std::string& up_close) {
+  MiniWorld world = room_with_exit();
+  world.target = Vec3{-2.0, -2.2, 0.4};
+  world.sink_beside_target = sink;
+  world.label_up_close = up_close;
+  YAML::Node config;
+  apply_override(config, "camera_coverage=surfaces");
+  apply_override(config, std::string("context_check=") + (context_check ? "true" : "false"));
+  PolicyContext ctx;
+  ctx.config = config;
+  auto policy = make_policy("ssr", ctx);
+  policy->reset({"toilet", "I need a toilet"});
+  LookAlikeRun out;
+  out.run = simulate(*policy, world, {1.5, 1.5, M_PI}, 300);
+  out.rejected = policy->stats().counters["candidates_rejected"];
+  return out;
+}
+
+TEST(SsrPolicy, ContextCheckRejectsAnOutOfPlaceLookAlikeOnACloseLook) {
+  const Vec2 object{-2.0, -2.2};
+  // Without the check the robot stops at the look-alike.
+  const RunResult plain = run_look_alike(false, false, "laundry_hamper").run;
+  ASSERT_TRUE(plain.stopped) << plain.reason;
+  EXPECT_NE(plain.reason.find("goal reached"), std::string::npos) << plain.reason;
+  // With it, the close look rejects the sighting and the robot never stops there.
+  const LookAlikeRun checked = run_look_alike(true, false, "laundry_hamper");
+  EXPECT_GE(checked.rejected, 1);
+  EXPECT_EQ(checked.run.reason.find("goal reached"), std::string::npos) << checked.run.reason;
+  EXPECT_FALSE(checked.run.stopped && distance(checked.run.final_pose.position(), object) <= 1.0);
+}
+
+TEST(SsrPolicy, ContextCheckStillStopsAtARealTargetAndTrustsOneInPlace) {
+  // Out of place but real (it stays "toilet" up close): confirmed by the close look.
+  const RunResult real = run_look_alike(true, false, "").run;
+  ASSERT_TRUE(real.stopped) << real.reason;
+  EXPECT_NE(real.reason.find("goal reached"), std::string::npos) << real.reason;
+  // In place (a sink beside it): trusted from afar, so the look-alike fools the check as it fools
+  // the plain rule: the check only doubts what has no context.
+  const RunResult in_place = run_look_alike(true, true, "laundry_hamper").run;
+  ASSERT_TRUE(in_place.stopped) << in_place.reason;
+  EXPECT_NE(in_place.reason.find("goal reached"), std::string::npos) << in_place.reason;
 }
 
 }  // namespace

@@ -60,7 +60,11 @@ void GoalTracker::reset(const std::string& category) {
   clusters_.clear();
 }
 
-int GoalTracker::observe(const std::vector<Detection>& detections, int cycle) {
+bool GoalTracker::trusted(const Cluster& c) const {
+  return c.cycles >= options_.confirmations && (!c.needs_close_look || c.close_cycles >= options_.confirmations);
+}
+
+int GoalTracker::observe(const std::vector<Detection>& detections, int cycle, std::optional<Vec2> robot) {
   int used = 0;
   for (const auto& d : detections) {
     if (!(d.confidence >= options_.confidence_threshold) || !is_finite(d.position) ||
@@ -89,6 +93,11 @@ int GoalTracker::observe(const std::vector<Detection>& detections, int cycle) {
       ++best->cycles;
       best->last_cycle = cycle;
     }
+    if (robot && close_look_distance_ > 0 && distance(*robot, p) <= close_look_distance_ &&
+        best->close_last_cycle != cycle) {
+      ++best->close_cycles;
+      best->close_last_cycle = cycle;
+    }
   }
   return used;
 }
@@ -97,7 +106,7 @@ std::optional<std::size_t> GoalTracker::candidate() const {
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < clusters_.size(); ++i) {
     const auto& c = clusters_[i];
-    if (c.abandoned || c.cycles >= options_.confirmations) continue;
+    if (c.abandoned || trusted(c)) continue;
     if (!best || c.cycles > clusters_[*best].cycles ||
         (c.cycles == clusters_[*best].cycles && c.weight > clusters_[*best].weight)) {
       best = i;
@@ -111,7 +120,7 @@ std::optional<std::size_t> GoalTracker::confirmed(const Vec2& robot) const {
   double best_distance = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < clusters_.size(); ++i) {
     const auto& c = clusters_[i];
-    if (c.abandoned || c.cycles < options_.confirmations) continue;
+    if (c.abandoned || !trusted(c)) continue;
     const double d = distance(c.position, robot);
     if (d < best_distance) {
       best_distance = d;

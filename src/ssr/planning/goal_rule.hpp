@@ -74,6 +74,11 @@ class GoalTracker {
     int cycles = 0;
     int last_cycle = -1;
     bool abandoned = false;
+    /// Close-look rule (`ssr` context_check, docs/planner.md §11.2): a cluster marked so is trusted
+    /// only after `confirmations` cycles with a sighting from within the close-look distance.
+    bool needs_close_look = false;
+    int close_cycles = 0;
+    int close_last_cycle = -1;
   };
 
   explicit GoalTracker(GoalRuleOptions options = {},
@@ -81,7 +86,12 @@ class GoalTracker {
       : options_(options), matcher_(std::move(reasoner)) {}
   void reset(const std::string& category);
   /// Feeds one cycle's detections; returns how many were confident sightings of the target.
-  int observe(const std::vector<Detection>& detections, int cycle);
+  /// With `robot`, a sighting from within close_look_distance() also counts as a close one.
+  int observe(const std::vector<Detection>& detections, int cycle, std::optional<Vec2> robot = std::nullopt);
+  /// Sightings from at most this far (m) count as close looks; 0 (default) = never.
+  void set_close_look_distance(double metres) { close_look_distance_ = metres; }
+  /// Seen in `confirmations` cycles, and in as many close ones when it needs a close look.
+  bool trusted(const Cluster& c) const;
   /// Index of the confirmed, not abandoned cluster nearest `robot`, if any.
   std::optional<std::size_t> confirmed(const Vec2& robot) const;
   /// The unconfirmed, not abandoned cluster with the most cycles (ties: highest weight), if any:
@@ -96,6 +106,7 @@ class GoalTracker {
   GoalRuleOptions options_;
   CategoryMatcher matcher_;
   std::vector<Cluster> clusters_;
+  double close_look_distance_ = 0.0;
 };
 
 /// The nearest cell the robot's field reached a little (one cell) inside reach() of `target`, so

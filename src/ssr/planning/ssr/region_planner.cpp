@@ -103,7 +103,9 @@ void RegionPlanner::update(const mapping::OccupancyGrid& grid, const mapping::Su
   std::vector<RegionCandidate> candidates;
   for (auto& [idx, r] : records_) {
     r.viewpoint_term = region_viewpoint_term(r.screened_scores, r.samples);
-    if (options_.use_semantics) {
+    if (options_.use_semantics && options_.region_evidence) {
+      r.semantic = {region_label_evidence(cloud, regions.bounds(idx), options_.effective_relevance), 2};
+    } else if (options_.use_semantics) {
       r.semantic = region_semantic_score(cloud, regions, idx, r.sample_points, options_.r_xy,
                                          options_.phase_one_threshold, options_.use_two_phase_search);
     } else {

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 namespace ssr::planning::ssr_planner {
 
@@ -45,6 +47,19 @@ RegionSemantic region_semantic_score(const SemanticIndex& cloud, const mapping::
   double sum = 0;
   for (const auto& v : viewpoints) sum += viewpoint_semantic_score(cloud, v, r_xy);
   return {sum / static_cast<double>(viewpoints.size()), 2};
+}
+
+double region_label_evidence(const SemanticIndex& cloud, const Box2& bounds, double floor) {
+  if (!(floor < 1.0)) return 0.0;
+  std::map<std::string, double> strongest;
+  cloud.for_each_within(bounds.center(), bounds.extent().norm() / 2, [&](std::size_t, const SemanticPoint& p, double) {
+    if (!bounds.contains(p.position) || !(p.relevance > floor)) return;
+    double& r = strongest[p.label];
+    r = std::max(r, p.relevance);
+  });
+  double none = 1.0;  // probability that no label is evidence of the target
+  for (const auto& [label, r] : strongest) none *= 1.0 - (r - floor) / (1.0 - floor);
+  return 1.0 - none;
 }
 
 double region_viewpoint_term(const std::vector<double>& screened_scores, int samples_drawn) {

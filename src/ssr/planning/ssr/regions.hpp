@@ -35,6 +35,12 @@ RegionSemantic region_semantic_score(const SemanticIndex& cloud, const mapping::
                                      const mapping::RegionIndex& region, const std::vector<Vec2>& viewpoints,
                                      double r_xy, double phase_one_threshold, bool use_phase_one);
 
+/// region_evidence (docs/planner.md §11.3): 1 − Π_l (1 − r_l) over the distinct labels l seen inside
+/// `bounds`, r_l = (relevance − floor) / (1 − floor) of the label's strongest point there; labels at
+/// or below `floor` (the α·confidence level an unrelated detection reaches) add nothing. Several
+/// related objects together say more about a room than the strongest one alone.
+double region_label_evidence(const SemanticIndex& cloud, const Box2& bounds, double floor);
+
 /// Σ_{v in C} S_viewpoint(v) as we read it: the sum over the region's screened samples divided by
 /// the number of samples drawn there (so regions sampled densely by the local horizon and sparsely
 /// by the global pass compare fairly). 0 when nothing was sampled.

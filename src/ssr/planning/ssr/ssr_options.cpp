@@ -86,6 +86,9 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.in_range("semantic_activation_threshold", semantic_activation_threshold, 0.0, 1.0);
   c.at_least("activation_persistence_cycles", activation_persistence_cycles, 1);
   c.positive("instance_radius", instance_radius);
+  c.positive("context_radius", context_radius);
+  c.in_range("context_threshold", context_threshold, 0.0, 1.0);
+  c.positive("close_look_distance", close_look_distance);
   c.in_range("semantic_alpha", semantic_alpha, 0.0, 1.0);
   c.at_least("coverage_cells", coverage_cells, 1);
   if (c.ok && coverage_cells > 64) c.fail("coverage_cells must be <= 64, got " + std::to_string(coverage_cells));
@@ -161,6 +164,12 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("density_over_instances", o.density_over_instances);
   r.get("instance_radius", o.instance_radius);
   r.get("region_score_as_written", o.region_score_as_written);
+  r.get("semantic_gain", o.semantic_gain);
+  r.get("context_check", o.context_check);
+  r.get("context_radius", o.context_radius);
+  r.get("context_threshold", o.context_threshold);
+  r.get("close_look_distance", o.close_look_distance);
+  r.get("region_evidence", o.region_evidence);
   r.get("semantic_alpha", o.semantic_alpha);
   r.get("coverage_cells", o.coverage_cells);
   r.get("fov_radius", o.fov_radius);

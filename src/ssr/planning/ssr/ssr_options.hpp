@@ -80,6 +80,14 @@ struct SsrOptions {
   double instance_radius = 1.0;                ///< same-label points within this of an instance's seed are it [m]
   bool region_score_as_written = false;        ///< S̄_C = Σ_{v∈C} (S_viewpoint(v) + w·S̄_v), unnormalised (§3.2)
 
+  // --- further ideas (issue 11; docs/planner.md §11); off = the defaults ---------------------
+  bool semantic_gain = false;         ///< S_viewpoint = S_cov·(λ1 + λ2·S_sem): semantics scale what a viewpoint reveals (§11.1)
+  bool context_check = false;         ///< a target sighting with no related object near it needs a close look (§11.2)
+  double context_radius = 2.0;        ///< related objects within this of a sighting are its context [m]
+  double context_threshold = 0.3;     ///< context relevance below this = out of place; 1 = every sighting
+  double close_look_distance = 2.0;   ///< a sighting from at most this far is a close look [m]
+  bool region_evidence = false;       ///< region semantic score = noisy-OR of its distinct related labels (§11.3)
+
   // --- semantic cloud (§III-B) ---------------------------------------------------------------
   double semantic_alpha = 0.2;  ///< α in max(α·S_s, I_target): S_s detection confidence, I_target label relevance
 

@@ -19,6 +19,7 @@ ViewpointParams viewpoint_params(const SsrOptions& o) {
   ViewpointParams p;
   p.lambda1 = o.lambda1;
   p.lambda2 = o.use_semantics ? o.lambda2 : 0.0;
+  p.semantic_gain = o.semantic_gain;
   p.sensor_range = o.sensor_range;
   p.rays = o.coverage_rays;
   p.fov_deg = o.sensor_fov_deg;
@@ -88,6 +89,7 @@ SsrPolicy::SsrPolicy(SsrOptions options, std::shared_ptr<reasoning::Reasoner> re
       region_planner_(options_),
       tsp_(make_tsp_solver()) {
   if (options_.density_over_instances) semantic_.track_instances(options_.instance_radius);
+  if (options_.context_check) goals_.set_close_look_distance(options_.close_look_distance);
 }
 
 void SsrPolicy::reset(const Goal& goal) {
@@ -143,7 +145,8 @@ Command SsrPolicy::step(const Observation& obs) {
 
   t = SteadyClock::now();
   semantic_.update(obs.time, obs.detections);
-  goals_.observe(obs.detections, cycle_++);
+  goals_.observe(obs.detections, cycle_++, robot);
+  if (options_.context_check) mark_out_of_place_sightings();
   add_ms("reasoning", t);
   const auto& sem = semantic_.stats();
   stats_.counters["reasoning_calls"] = sem.reasoning_calls;
@@ -309,6 +312,25 @@ std::optional<Command> SsrPolicy::approach(const Vec2& robot) {
     ++stats_.counters["targets_abandoned"];
   }
   return std::nullopt;
+}
+
+// context_check (docs/planner.md §11.2): stopping at a look-alike ends the episode, so a sighting with
+// no related object around it must also be seen from close by, where the detector errs least.
+// Re-judged every cycle, as the context fills in; without semantics nothing is related.
+void SsrPolicy::mark_out_of_place_sightings() {
+  for (std::size_t i = 0; i < goals_.clusters().size(); ++i) {
+    auto& c = goals_.cluster(i);
+    if (!c.abandoned) c.needs_close_look = sighting_context(c.position) < options_.context_threshold;
+  }
+}
+
+// The strongest relevance of a non-target semantic point within context_radius of `p`.
+double SsrPolicy::sighting_context(const Vec2& p) {
+  double strongest = 0;
+  semantic_.index().for_each_within(p, options_.context_radius, [&](std::size_t, const SemanticPoint& q, double) {
+    if (!goals_.matcher().matches(q.label)) strongest = std::max(strongest, q.relevance);
+  });
+  return strongest;
 }
 
 // A target sighting that is not confirmed yet (seen in fewer than k cycles, e.g. a glimpse through

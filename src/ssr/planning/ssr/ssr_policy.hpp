@@ -61,6 +61,8 @@ class SsrPolicy final : public Policy {
   std::optional<Command> approach(const Vec2& robot);
   std::optional<Command> verify_sighting(const Vec2& robot, double max_distance, bool last_resort);
   bool blocked(const Vec2& p) const;
+  void mark_out_of_place_sightings();
+  double sighting_context(const Vec2& p);
   void prune_path(const Vec2& robot);
   void track_progress(const Vec2& robot);
   void detect_stuck(const Vec2& robot);

@@ -152,7 +152,9 @@ double ViewpointEvaluator::semantic_term(int semantic_count) const {
 }
 
 double ViewpointEvaluator::score(int coverage, int semantic_count) const {
-  return params_.lambda1 * coverage_term(coverage) + params_.lambda2 * semantic_term(semantic_count);
+  const double c = coverage_term(coverage), s = semantic_term(semantic_count);
+  // semantic_gain: related objects make a viewpoint's new view worth more, but never stand in for it.
+  return params_.semantic_gain ? c * (params_.lambda1 + params_.lambda2 * s) : params_.lambda1 * c + params_.lambda2 * s;
 }
 
 Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const CameraCoverage* camera,

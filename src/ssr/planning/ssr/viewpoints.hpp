@@ -52,6 +52,7 @@ struct ViewpointParams {
   double fov_deg = 360.0;
   double lambda1 = 1.0;
   double lambda2 = 1.0;
+  bool semantic_gain = false;  ///< S = S_cov·(λ1 + λ2·S_sem) instead of λ1·S_cov + λ2·S_sem
   double sensor_range = 4.0;
   int rays = 120;
   double unknown_depth = 1.0;
