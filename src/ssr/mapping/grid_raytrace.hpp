@@ -57,18 +57,26 @@ bool trace_segment(const Vec2& a, const Vec2& b, double resolution, Visit&& visi
   raytrace_detail::Axis ax(a.x, b.x, resolution);
   raytrace_detail::Axis ay(a.y, b.y, resolution);
   const int steps = std::abs(ax.end - ax.cell) + std::abs(ay.end - ay.cell);
+  // The walking state in locals, stepped by branch: a reference to "the axis that steps" would
+  // keep both axes in memory, and this loop runs for every cell of every lidar and coverage ray.
+  int x = ax.cell, y = ay.cell;
+  double tx = ax.t_max, ty = ay.t_max;
   double t = 0.0;
   for (int k = 0; k < steps; ++k) {
     // Once an axis has reached its end cell it must not step again (robust against rounding).
-    const bool step_x = ay.cell == ay.end || (ax.cell != ax.end && ax.t_max < ay.t_max);
-    raytrace_detail::Axis& axis = step_x ? ax : ay;
-    const double t_exit = std::min(axis.t_max, 1.0);
-    if (!visit(CellIndex{ax.cell, ay.cell}, t, t_exit)) return false;
+    const bool step_x = y == ay.end || (x != ax.end && tx < ty);
+    const double t_exit = std::min(step_x ? tx : ty, 1.0);
+    if (!visit(CellIndex{x, y}, t, t_exit)) return false;
     t = t_exit;
-    axis.cell += axis.step;
-    axis.t_max += axis.t_delta;
+    if (step_x) {
+      x += ax.step;
+      tx += ax.t_delta;
+    } else {
+      y += ay.step;
+      ty += ay.t_delta;
+    }
   }
-  return visit(CellIndex{ax.cell, ay.cell}, t, 1.0);
+  return visit(CellIndex{x, y}, t, 1.0);
 }
 
 /// Like trace_segment but conservative at corners: when the segment passes exactly (within

@@ -53,15 +53,6 @@ OccupancyGrid::OccupancyGrid(OccupancyOptions options) : options_(options) {
   }
 }
 
-CellIndex OccupancyGrid::to_index(const Vec2& p) const {
-  return {static_cast<int>(std::floor(p.x / options_.resolution)),
-          static_cast<int>(std::floor(p.y / options_.resolution))};
-}
-
-Vec2 OccupancyGrid::to_world(const CellIndex& c) const {
-  return {(c.x + 0.5) * options_.resolution, (c.y + 0.5) * options_.resolution};
-}
-
 void OccupancyGrid::grow_to_include(const CellIndex& lo_in, const CellIndex& hi_in) {
   // Pad by the inflation radius so inflation counts never need cells outside the grid.
   const int pad = inflation_cells_ + 1;

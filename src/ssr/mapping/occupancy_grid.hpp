@@ -22,6 +22,7 @@
 //  - a miss only counts against an occupied cell if the ray crosses that cell within
 //    clear_height_tolerance of the heights at which the cell was hit, so rays passing over or under
 //    a table do not erase the table, and not within contradiction_margin of the ray's return.
+#include <cmath>
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
@@ -101,8 +102,14 @@ class OccupancyGrid {
 
   const OccupancyOptions& options() const { return options_; }
   double resolution() const { return options_.resolution; }
-  CellIndex to_index(const Vec2& p) const;
-  Vec2 to_world(const CellIndex& c) const;  ///< cell centre
+  // Inline: called per lidar point and per sampled cell.
+  CellIndex to_index(const Vec2& p) const {
+    return {static_cast<int>(std::floor(p.x / options_.resolution)),
+            static_cast<int>(std::floor(p.y / options_.resolution))};
+  }
+  Vec2 to_world(const CellIndex& c) const {  ///< cell centre
+    return {(c.x + 0.5) * options_.resolution, (c.y + 0.5) * options_.resolution};
+  }
   bool contains(const CellIndex& c) const {
     return c.x >= min_.x && c.x <= max_.x && c.y >= min_.y && c.y <= max_.y;
   }
@@ -163,6 +170,12 @@ class OccupancyGrid {
   std::vector<std::uint32_t> scan_stamp_;  ///< scan id of the last update (one update per scan)
   std::vector<std::uint32_t> touched_;     ///< offsets touched by the current scan (reused)
   std::vector<std::uint8_t> scan_flags_;   ///< per-cell flags for the current scan
+  struct RayEnd {
+    Vec3 end;        ///< the point, or where a ray longer than max_range is cut
+    bool truncated;  ///< longer than max_range
+    bool valid;      ///< finite
+  };
+  std::vector<RayEnd> ray_ends_;           ///< per point of the current scan (reused)
   std::vector<CellIndex> inflation_disc_;  ///< offsets within the inflation radius
   int inflation_cells_ = 0;                ///< inflation radius rounded up to cells
   std::uint32_t scan_id_ = 0;

@@ -115,26 +115,22 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
   const double band_hi = options_.floor_z + options_.obstacle_max_z;
   const double max_range = options_.max_range;
 
-  // The end of each ray after truncation; returns false for points that are skipped.
-  auto ray_end = [&](const Vec3& p, Vec3& end, bool& truncated) {
-    if (!is_finite(p)) return false;
-    const Vec3 d = p - origin;
-    const double r = d.norm();
-    truncated = r > max_range;
-    end = truncated ? origin + d * (max_range / r) : p;
-    return true;
-  };
-
-  // Pass 0: grow once for the whole scan.
+  // Pass 0: the end of each ray after truncation (kept for the two passes below), and one growth
+  // for the whole scan.
+  ray_ends_.clear();
   CellIndex lo = to_index(origin.xy());
   CellIndex hi = lo;
-  Vec3 end;
-  bool truncated = false;
   for (const Vec3& p : points) {
-    if (!ray_end(p, end, truncated)) {
+    if (!is_finite(p)) {
       ++stats.rejected;
+      ray_ends_.push_back({p, false, false});
       continue;
     }
+    const Vec3 d = p - origin;
+    const double r = d.norm();
+    const bool truncated = r > max_range;
+    const Vec3 end = truncated ? origin + d * (max_range / r) : p;
+    ray_ends_.push_back({end, truncated, true});
     const CellIndex c = to_index(end.xy());
     lo = {std::min(lo.x, c.x), std::min(lo.y, c.y)};
     hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
@@ -146,9 +142,11 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
   }
 
   // Pass 1: hits (before any clearing, so hits win regardless of point order).
-  for (const Vec3& p : points) {
-    if (!ray_end(p, end, truncated)) continue;
-    if (truncated) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3& p = points[i];
+    const RayEnd& ray = ray_ends_[i];
+    if (!ray.valid) continue;
+    if (ray.truncated) {
       ++stats.truncated;
     } else if (p.z <= band_lo) {
       ++stats.floor_returns;
@@ -162,8 +160,20 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
 
   // Pass 2: clearing along the part of each ray at or below the top of the band.
   const double res = options_.resolution;
-  for (const Vec3& p : points) {
-    if (!ray_end(p, end, truncated)) continue;
+  // The grid does not grow during this pass: its bounds and arrays are read through locals, which
+  // the compiler cannot keep in registers across the byte stores of touch_miss otherwise.
+  const int min_x = min_.x, min_y = min_.y;
+  const std::size_t w = static_cast<std::size_t>(width());
+  const std::uint32_t* const stamp = scan_stamp_.data();
+  const std::uint8_t* const flags = scan_flags_.data();
+  const CellState* const cells = cells_.data();
+  const std::uint32_t id = scan_id_;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3& p = points[i];
+    const RayEnd& ray = ray_ends_[i];
+    if (!ray.valid) continue;
+    const Vec3& end = ray.end;
+    const bool truncated = ray.truncated;
     const bool is_hit = !truncated && p.z > band_lo && p.z <= band_hi;
     const double dz = end.z - origin.z;
     double t_begin = 0.0;
@@ -188,12 +198,11 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
     }
     trace_segment(origin.xy(), end.xy(), res, [&](const CellIndex& c, double t0, double t1) {
       if (t0 > t_end) return false;  // the rest of the ray is above the band
-      const std::size_t off = offset(c);
+      const std::size_t off = static_cast<std::size_t>(c.y - min_y) * w + static_cast<std::size_t>(c.x - min_x);
       if (is_hit && off == end_off) return true;
       // Fast path: most cells near the sensor are crossed by many rays of the scan; once a cell
       // is hit, contradicted, or marked missed while not occupied, further rays change nothing.
-      if (scan_stamp_[off] == scan_id_ &&
-          ((scan_flags_[off] & (kHit | kContradict)) || cells_[off] != CellState::kOccupied)) {
+      if (stamp[off] == id && ((flags[off] & (kHit | kContradict)) || cells[off] != CellState::kOccupied)) {
         return true;
       }
       const double s0 = std::max(t0, t_begin);

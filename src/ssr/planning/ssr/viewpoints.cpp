@@ -11,16 +11,16 @@
 namespace ssr::planning::ssr_planner {
 namespace {
 
-// Casts the S_cov rays from v. state(c) gives the occupancy state, covered(c) whether the camera
-// has already looked at a known cell. Counted ("unobserved"): unknown cells up to unknown_depth
-// into unknown space, and known cells the camera has not covered (a ray stops after an occupied
-// cell). Calls emit(k, c) for every counted cell c of ray k (a cell may be emitted by several rays).
+// Casts the S_cov rays from v; ray k ends at v + reach[k]. state(c) gives the occupancy state,
+// covered(c) whether the camera has already looked at a known cell. Counted ("unobserved"):
+// unknown cells up to unknown_depth into unknown space, and known cells the camera has not covered
+// (a ray stops after an occupied cell). Calls emit(k, c) for every counted cell c of ray k (a cell
+// may be emitted by several rays).
 template <typename StateFn, typename CoveredFn, typename EmitFn>
-void cast_coverage_rays(const Vec2& v, const ViewpointParams& p, double resolution, StateFn&& state,
-                        CoveredFn&& covered, EmitFn&& emit) {
+void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const ViewpointParams& p, double resolution,
+                        StateFn&& state, CoveredFn&& covered, EmitFn&& emit) {
   for (int k = 0; k < p.rays; ++k) {
-    const double a = 2.0 * M_PI * k / p.rays;
-    const Vec2 end = v + Vec2{std::cos(a), std::sin(a)} * p.sensor_range;
+    const Vec2 end = v + reach[static_cast<std::size_t>(k)];
     double unknown_start = -1.0;  // metres along the ray where unknown space began
     mapping::trace_segment(v, end, resolution, [&](const CellIndex& c, double t_enter, double) {
       const mapping::CellState s = state(c);
@@ -75,31 +75,28 @@ bool in_sector(int k, double heading, const ViewpointParams& p) {
 }
 
 // The heading (of kViewHeadings) whose sector's rays count the most distinct cells, and those
-// cells. `per_ray[k]` are the cells ray k emitted; `fresh(c)` dedups within one heading (it is
-// reset by `next_heading()`).
+// cells. `per_ray[k]` are the cells ray k emitted; `sector_rays[h]` the rays within heading h's
+// sector; `fresh(c)` dedups within one heading (it is reset by `next_heading()`).
 template <typename Fresh, typename Next>
 std::pair<double, std::vector<std::uint64_t>> best_sector(const std::vector<std::vector<std::uint64_t>>& per_ray,
-                                                          const ViewpointParams& p, Fresh&& fresh, Next&& next_heading) {
+                                                          const std::vector<std::vector<int>>& sector_rays,
+                                                          Fresh&& fresh, Next&& next_heading) {
   int best = -1;
   int best_count = -1;
   for (int h = 0; h < kViewHeadings; ++h) {
-    const double heading = 2.0 * M_PI * h / kViewHeadings;
     next_heading();
     int count = 0;
-    for (int k = 0; k < p.rays; ++k) {
-      if (!in_sector(k, heading, p)) continue;
+    for (const int k : sector_rays[static_cast<std::size_t>(h)]) {
       for (const auto key : per_ray[static_cast<std::size_t>(k)]) count += fresh(key) ? 1 : 0;
     }
     if (count > best_count) best = h, best_count = count;
   }
-  const double heading = 2.0 * M_PI * best / kViewHeadings;
   std::vector<std::uint64_t> cells;
-  for (int k = 0; k < p.rays; ++k) {
-    if (!in_sector(k, heading, p)) continue;
+  for (const int k : sector_rays[static_cast<std::size_t>(best)]) {
     cells.insert(cells.end(), per_ray[static_cast<std::size_t>(k)].begin(), per_ray[static_cast<std::size_t>(k)].end());
   }
   sort_unique(cells);
-  return {heading, std::move(cells)};
+  return {2.0 * M_PI * best / kViewHeadings, std::move(cells)};
 }
 
 }  // namespace
@@ -124,12 +121,23 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
   // in an all-unknown world (each ray counts its first unknown_depth metres).
   // With a narrow sensor, the cells of the sector at heading 0 (all sectors hold the same rays up
   // to the grid's symmetry).
+  for (int k = 0; k < params_.rays; ++k) {
+    const double a = 2.0 * M_PI * k / params_.rays;
+    ray_reach_.push_back(Vec2{std::cos(a), std::sin(a)} * params_.sensor_range);
+  }
+  sector_rays_.resize(kViewHeadings);
+  for (int h = 0; h < kViewHeadings; ++h) {
+    const double heading = 2.0 * M_PI * h / kViewHeadings;
+    for (int k = 0; k < params_.rays; ++k) {
+      if (in_sector(k, heading, params_)) sector_rays_[static_cast<std::size_t>(h)].push_back(k);
+    }
+  }
   std::vector<std::uint64_t> cells;
   const Vec2 centre{resolution_ / 2, resolution_ / 2};
   const auto world = params_.camera_mode == CameraCoverageMode::kCells ? mapping::CellState::kFree
                                                                        : mapping::CellState::kUnknown;
   cast_coverage_rays(
-      centre, params_, resolution_, [&](const CellIndex&) { return world; }, [](const CellIndex&) { return false; },
+      centre, ray_reach_, params_, resolution_, [&](const CellIndex&) { return world; }, [](const CellIndex&) { return false; },
       [&](int k, const CellIndex& c) {
         if (all_around(params_) || in_sector(k, 0.0, params_)) cells.push_back(pack_cell(c));
       });
@@ -173,15 +181,18 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
   auto state = [&](const CellIndex& c) { return grid.state(c); };
   auto covered = [&](const CellIndex& c) { return camera == nullptr || camera->covered(c); };
   if (all_around(params_)) {
-    cast_coverage_rays(v, params_, resolution_, state, covered, [&](int, const CellIndex& c) {
+    cast_coverage_rays(v, ray_reach_, params_, resolution_, state, covered, [&](int, const CellIndex& c) {
       if (fresh(c)) out.unknown_cells.push_back(pack_cell(c));
     });
   } else {
-    std::vector<std::vector<std::uint64_t>> per_ray(static_cast<std::size_t>(params_.rays));
-    cast_coverage_rays(v, params_, resolution_, state, covered,
+    // Per-thread, so the rays' cell lists keep their capacity from one evaluation to the next.
+    thread_local std::vector<std::vector<std::uint64_t>> per_ray;
+    per_ray.resize(static_cast<std::size_t>(params_.rays));
+    for (auto& cells : per_ray) cells.clear();
+    cast_coverage_rays(v, ray_reach_, params_, resolution_, state, covered,
                        [&](int k, const CellIndex& c) { per_ray[static_cast<std::size_t>(k)].push_back(pack_cell(c)); });
     auto [heading, cells] = best_sector(
-        per_ray, params_, [&](std::uint64_t key) { return fresh(unpack_cell(key)); },
+        per_ray, sector_rays_, [&](std::uint64_t key) { return fresh(unpack_cell(key)); },
         [&] { scratch_for(window_half_); });
     out.heading = heading;
     out.unknown_cells = std::move(cells);

@@ -111,6 +111,8 @@ class ViewpointEvaluator {
   double resolution_;
   int max_coverage_ = 1;
   int window_half_ = 1;  ///< cells from a viewpoint to the edge of what its rays can reach
+  std::vector<Vec2> ray_reach_;  ///< ray k's end relative to the viewpoint (no trig per evaluation)
+  std::vector<std::vector<int>> sector_rays_;  ///< per heading of kViewHeadings: the rays in its sector
 };
 
 /// What the local horizon holds, for the dynamic λ1/λ2 (dynamic_lambdas, docs/planner.md §2.4).
