@@ -2,7 +2,7 @@
 # Google Benchmarks: one executable per bench/*_bench.cpp, run by `make bench`.
 # The planner-side ones link the planner stack alone, so they also build without the simulator
 # (SSR_BUILD_SIM=OFF, the arm64 cross-build); the others link eval.
-set(planner_benches buffer_bench mapping_bench planner_bench reasoning_bench)
+set(planner_benches buffer_bench mapping_bench planner_bench reasoning_bench viewpoint_bench)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)

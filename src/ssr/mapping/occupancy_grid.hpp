@@ -170,12 +170,6 @@ class OccupancyGrid {
   std::vector<std::uint32_t> scan_stamp_;  ///< scan id of the last update (one update per scan)
   std::vector<std::uint32_t> touched_;     ///< offsets touched by the current scan (reused)
   std::vector<std::uint8_t> scan_flags_;   ///< per-cell flags for the current scan
-  struct RayEnd {
-    Vec3 end;        ///< the point, or where a ray longer than max_range is cut
-    bool truncated;  ///< longer than max_range
-    bool valid;      ///< finite
-  };
-  std::vector<RayEnd> ray_ends_;           ///< per point of the current scan (reused)
   std::vector<CellIndex> inflation_disc_;  ///< offsets within the inflation radius
   int inflation_cells_ = 0;                ///< inflation radius rounded up to cells
   std::uint32_t scan_id_ = 0;

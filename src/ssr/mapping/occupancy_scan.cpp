@@ -34,7 +34,9 @@ namespace ssr::mapping {
 
 namespace {
 
-enum ScanFlag : std::uint8_t { kHit = 1, kMiss = 2, kContradict = 4 };
+// kSettled: no further ray of this scan can change what the scan does to the cell (it is hit,
+// contradicted, or missed while not occupied), so the clearing pass skips it with one test.
+enum ScanFlag : std::uint8_t { kHit = 1, kMiss = 2, kContradict = 4, kSettled = 8 };
 constexpr int kHeightLevels = 255;  // hit heights are stored in one byte across the band
 
 }  // namespace
@@ -52,7 +54,7 @@ void OccupancyGrid::touch_hit(const CellIndex& c, double z) {
       static_cast<std::uint8_t>(std::clamp(std::ceil(level), 0.0, double{kHeightLevels}));
   if (scan_stamp_[off] != scan_id_) {
     scan_stamp_[off] = scan_id_;
-    scan_flags_[off] = kHit;
+    scan_flags_[off] = kHit | kSettled;
     touched_.push_back(static_cast<std::uint32_t>(off));
     if (cells_[off] != CellState::kOccupied) {  // start a fresh height range
       hit_z_lo_[off] = lo;
@@ -74,12 +76,16 @@ void OccupancyGrid::touch_miss(const CellIndex& c, double z_lo, double z_hi, boo
   std::uint8_t& flags = scan_flags_[off];
   if (flags & (kHit | kContradict)) return;
   flags |= kMiss;
-  if (!may_contradict || cells_[off] != CellState::kOccupied) return;
+  if (cells_[off] != CellState::kOccupied) {
+    flags |= kSettled;
+    return;
+  }
+  if (!may_contradict) return;
   const double base = options_.floor_z + options_.obstacle_min_z;
   const double tol = options_.clear_height_tolerance;
   const double hit_lo = base + hit_z_lo_[off] * height_quantum() - tol;
   const double hit_hi = base + hit_z_hi_[off] * height_quantum() + tol;
-  if (z_lo <= hit_hi && z_hi >= hit_lo) flags |= kContradict;
+  if (z_lo <= hit_hi && z_hi >= hit_lo) flags |= kContradict | kSettled;
 }
 
 void OccupancyGrid::apply_scan(ScanUpdateStats& stats) {
@@ -115,22 +121,26 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
   const double band_hi = options_.floor_z + options_.obstacle_max_z;
   const double max_range = options_.max_range;
 
-  // Pass 0: the end of each ray after truncation (kept for the two passes below), and one growth
-  // for the whole scan.
-  ray_ends_.clear();
-  CellIndex lo = to_index(origin.xy());
-  CellIndex hi = lo;
-  for (const Vec3& p : points) {
-    if (!is_finite(p)) {
-      ++stats.rejected;
-      ray_ends_.push_back({p, false, false});
-      continue;
-    }
+  // The end of each ray after truncation; returns false for points that are skipped.
+  auto ray_end = [&](const Vec3& p, Vec3& end, bool& truncated) {
+    if (!is_finite(p)) return false;
     const Vec3 d = p - origin;
     const double r = d.norm();
-    const bool truncated = r > max_range;
-    const Vec3 end = truncated ? origin + d * (max_range / r) : p;
-    ray_ends_.push_back({end, truncated, true});
+    truncated = r > max_range;
+    end = truncated ? origin + d * (max_range / r) : p;
+    return true;
+  };
+
+  // Pass 0: grow once for the whole scan.
+  CellIndex lo = to_index(origin.xy());
+  CellIndex hi = lo;
+  Vec3 end;
+  bool truncated = false;
+  for (const Vec3& p : points) {
+    if (!ray_end(p, end, truncated)) {
+      ++stats.rejected;
+      continue;
+    }
     const CellIndex c = to_index(end.xy());
     lo = {std::min(lo.x, c.x), std::min(lo.y, c.y)};
     hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
@@ -142,11 +152,9 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
   }
 
   // Pass 1: hits (before any clearing, so hits win regardless of point order).
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3& p = points[i];
-    const RayEnd& ray = ray_ends_[i];
-    if (!ray.valid) continue;
-    if (ray.truncated) {
+  for (const Vec3& p : points) {
+    if (!ray_end(p, end, truncated)) continue;
+    if (truncated) {
       ++stats.truncated;
     } else if (p.z <= band_lo) {
       ++stats.floor_returns;
@@ -166,14 +174,9 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
   const std::size_t w = static_cast<std::size_t>(width());
   const std::uint32_t* const stamp = scan_stamp_.data();
   const std::uint8_t* const flags = scan_flags_.data();
-  const CellState* const cells = cells_.data();
   const std::uint32_t id = scan_id_;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3& p = points[i];
-    const RayEnd& ray = ray_ends_[i];
-    if (!ray.valid) continue;
-    const Vec3& end = ray.end;
-    const bool truncated = ray.truncated;
+  for (const Vec3& p : points) {
+    if (!ray_end(p, end, truncated)) continue;
     const bool is_hit = !truncated && p.z > band_lo && p.z <= band_hi;
     const double dz = end.z - origin.z;
     double t_begin = 0.0;
@@ -202,9 +205,7 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
       if (is_hit && off == end_off) return true;
       // Fast path: most cells near the sensor are crossed by many rays of the scan; once a cell
       // is hit, contradicted, or marked missed while not occupied, further rays change nothing.
-      if (stamp[off] == id && ((flags[off] & (kHit | kContradict)) || cells[off] != CellState::kOccupied)) {
-        return true;
-      }
+      if (stamp[off] == id && (flags[off] & kSettled)) return true;
       const double s0 = std::max(t0, t_begin);
       const double s1 = std::min(t1, t_end);
       if (s0 > s1) return true;

@@ -22,7 +22,9 @@ void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const Vie
   for (int k = 0; k < p.rays; ++k) {
     const Vec2 end = v + reach[static_cast<std::size_t>(k)];
     double unknown_start = -1.0;  // metres along the ray where unknown space began
-    mapping::trace_segment(v, end, resolution, [&](const CellIndex& c, double t_enter, double) {
+    // Inlined into the walk (GCC keeps it out of line otherwise): it runs for every cell of
+    // 120 rays of 120 viewpoints per replan.
+    auto visit = [&](const CellIndex& c, double t_enter, double) __attribute__((always_inline)) {
       const mapping::CellState s = state(c);
       if (s == mapping::CellState::kUnknown) {
         const double along = t_enter * p.sensor_range;
@@ -35,7 +37,8 @@ void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const Vie
                           (p.camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied);
       if (counts && !covered(c)) emit(k, c);
       return s != mapping::CellState::kOccupied;
-    });
+    };
+    mapping::trace_segment(v, end, resolution, visit);
   }
 }
 
@@ -91,11 +94,16 @@ std::pair<double, std::vector<std::uint64_t>> best_sector(const std::vector<std:
     }
     if (count > best_count) best = h, best_count = count;
   }
+  // The best sector's distinct cells, sorted (deduplicated by stamp first: fewer keys to sort).
+  next_heading();
   std::vector<std::uint64_t> cells;
+  cells.reserve(static_cast<std::size_t>(best_count));
   for (const int k : sector_rays[static_cast<std::size_t>(best)]) {
-    cells.insert(cells.end(), per_ray[static_cast<std::size_t>(k)].begin(), per_ray[static_cast<std::size_t>(k)].end());
+    for (const auto key : per_ray[static_cast<std::size_t>(k)]) {
+      if (fresh(key)) cells.push_back(key);
+    }
   }
-  sort_unique(cells);
+  std::sort(cells.begin(), cells.end());
   return {2.0 * M_PI * best / kViewHeadings, std::move(cells)};
 }
 
