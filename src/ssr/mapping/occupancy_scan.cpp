@@ -34,7 +34,9 @@ namespace ssr::mapping {
 
 namespace {
 
-enum ScanFlag : std::uint8_t { kHit = 1, kMiss = 2, kContradict = 4 };
+// kSettled: no further ray of this scan can change what the scan does to the cell (it is hit,
+// contradicted, or missed while not occupied), so the clearing pass skips it with one test.
+enum ScanFlag : std::uint8_t { kHit = 1, kMiss = 2, kContradict = 4, kSettled = 8 };
 constexpr int kHeightLevels = 255;  // hit heights are stored in one byte across the band
 
 }  // namespace
@@ -52,7 +54,7 @@ void OccupancyGrid::touch_hit(const CellIndex& c, double z) {
       static_cast<std::uint8_t>(std::clamp(std::ceil(level), 0.0, double{kHeightLevels}));
   if (scan_stamp_[off] != scan_id_) {
     scan_stamp_[off] = scan_id_;
-    scan_flags_[off] = kHit;
+    scan_flags_[off] = kHit | kSettled;
     touched_.push_back(static_cast<std::uint32_t>(off));
     if (cells_[off] != CellState::kOccupied) {  // start a fresh height range
       hit_z_lo_[off] = lo;
@@ -74,12 +76,16 @@ void OccupancyGrid::touch_miss(const CellIndex& c, double z_lo, double z_hi, boo
   std::uint8_t& flags = scan_flags_[off];
   if (flags & (kHit | kContradict)) return;
   flags |= kMiss;
-  if (!may_contradict || cells_[off] != CellState::kOccupied) return;
+  if (cells_[off] != CellState::kOccupied) {
+    flags |= kSettled;
+    return;
+  }
+  if (!may_contradict) return;
   const double base = options_.floor_z + options_.obstacle_min_z;
   const double tol = options_.clear_height_tolerance;
   const double hit_lo = base + hit_z_lo_[off] * height_quantum() - tol;
   const double hit_hi = base + hit_z_hi_[off] * height_quantum() + tol;
-  if (z_lo <= hit_hi && z_hi >= hit_lo) flags |= kContradict;
+  if (z_lo <= hit_hi && z_hi >= hit_lo) flags |= kContradict | kSettled;
 }
 
 void OccupancyGrid::apply_scan(ScanUpdateStats& stats) {
@@ -162,6 +168,13 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
 
   // Pass 2: clearing along the part of each ray at or below the top of the band.
   const double res = options_.resolution;
+  // The grid does not grow during this pass: its bounds and arrays are read through locals, which
+  // the compiler cannot keep in registers across the byte stores of touch_miss otherwise.
+  const int min_x = min_.x, min_y = min_.y;
+  const std::size_t w = static_cast<std::size_t>(width());
+  const std::uint32_t* const stamp = scan_stamp_.data();
+  const std::uint8_t* const flags = scan_flags_.data();
+  const std::uint32_t id = scan_id_;
   for (const Vec3& p : points) {
     if (!ray_end(p, end, truncated)) continue;
     const bool is_hit = !truncated && p.z > band_lo && p.z <= band_hi;
@@ -188,14 +201,11 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
     }
     trace_segment(origin.xy(), end.xy(), res, [&](const CellIndex& c, double t0, double t1) {
       if (t0 > t_end) return false;  // the rest of the ray is above the band
-      const std::size_t off = offset(c);
+      const std::size_t off = static_cast<std::size_t>(c.y - min_y) * w + static_cast<std::size_t>(c.x - min_x);
       if (is_hit && off == end_off) return true;
       // Fast path: most cells near the sensor are crossed by many rays of the scan; once a cell
       // is hit, contradicted, or marked missed while not occupied, further rays change nothing.
-      if (scan_stamp_[off] == scan_id_ &&
-          ((scan_flags_[off] & (kHit | kContradict)) || cells_[off] != CellState::kOccupied)) {
-        return true;
-      }
+      if (stamp[off] == id && (flags[off] & kSettled)) return true;
       const double s0 = std::max(t0, t_begin);
       const double s1 = std::min(t1, t_end);
       if (s0 > s1) return true;
