@@ -9,9 +9,10 @@ episode:
   max_steps: 500
   success_tolerance: 0.1
   # Calibrated, not a Habitat rule (docs/benchmark.md §Calibration, with random, frontier and
-  # oracle only): starts at least 5 m (geodesic) from the nearest view point. Closer starts are
-  # found by any agent that turns around: random reached 67 % of the starts under 4 m.
-  min_start_distance: 5.0
+  # oracle only): starts at least 7 m (geodesic) from the nearest view point. Closer starts are
+  # found by any agent that turns around: random reached 67 % of the starts under 4 m, and with
+  # 5 m it still reached 34.8 % on one evaluation set (run 7: 24.0 % at 7 m, frontier 51.2 %).
+  min_start_distance: 7.0
 robot:
   actions: discrete         # one action per step, chosen from the planner's path like Habitat's greedy follower
   max_turn_deg: 30          # TURN_LEFT / TURN_RIGHT

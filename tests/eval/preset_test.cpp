@@ -48,7 +48,7 @@ TEST(Preset, HabitatIsTheObjectNavChallenge) {
   EXPECT_EQ(o.robot.max_turn_deg, 30.0);
   EXPECT_EQ(o.max_steps, 500);
   EXPECT_EQ(o.metrics.success_tolerance, 0.1);
-  EXPECT_EQ(o.min_start_distance, 5.0);  // calibrated (docs/benchmark.md)
+  EXPECT_EQ(o.min_start_distance, 7.0);  // calibrated (docs/benchmark.md)
   const auto s = sensor_description(o);
   EXPECT_FALSE(s.all_around);
   EXPECT_EQ(s.horizontal_fov_deg, 79.0);
