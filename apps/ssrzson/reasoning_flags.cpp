@@ -12,7 +12,16 @@ void add_reasoning_flags(CLI::App& cmd, reasoning::ReasoningOptions& o) {
   cmd.add_option("--llm-model", o.llm_model, "openai: model name")->capture_default_str();
   cmd.add_option("--temperature", o.temperature, "openai: sampling temperature (low = stable scores)")
       ->capture_default_str();
-  cmd.add_option("--llm-timeout", o.total_timeout_s, "openai: seconds one LLM call may take, retries included")->capture_default_str();
+  cmd.add_option("--llm-timeout", o.total_timeout_s,
+                 "openai: seconds one whole LLM request may take (all its label batches, re-asks and HTTP retries); "
+                 "parse and relevance never wait longer")
+      ->capture_default_str();
+  cmd.add_option("--llm-mode", o.llm_mode,
+                 "openai, planning cycles only: async (default: a worker asks the LLM, the knowledge base's score "
+                 "stands until the answer arrives; results depend on the server's timing) or sync (the cycle waits "
+                 "for each answer: reproducible as far as the server is)")
+      ->check(CLI::IsMember({"sync", "async"}))
+      ->capture_default_str();
   cmd.add_option("--reasoning-cache", o.cache_file,
                  "persistent JSONL cache of parsing and relevance answers (reused across runs, 24 h TTL)");
   cmd.add_option("--knowledge-dir", o.knowledge_dir,

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The reasoning flags shared by `parse`, `relevance`, `run` and `eval`:
-// --backend, --llm-url, --llm-model, --temperature, --llm-timeout, --reasoning-cache, --knowledge-dir.
+// --backend, --llm-url, --llm-model, --temperature, --llm-timeout, --llm-mode, --reasoning-cache,
+// --knowledge-dir.
 #include <CLI/CLI.hpp>
 
 #include "ssr/reasoning/reasoner.hpp"

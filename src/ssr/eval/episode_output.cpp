@@ -34,7 +34,9 @@ std::string trajectory_to_json(const Episode& episode, const EpisodeRun& run) {
                   {"path_length", r.metrics.path_length}, {"steps", r.metrics.steps},
                   {"collisions", r.metrics.collisions}, {"invalid_commands", r.invalid_commands},
                   {"planning_ms", {{"mean", r.metrics.planning_ms.mean}, {"p95", r.metrics.planning_ms.p95},
-                                   {"max", r.metrics.planning_ms.max}}}};
+                                   {"max", r.metrics.planning_ms.max}}},
+                  {"llm_wait_ms", {{"mean", r.metrics.llm_wait_ms.mean}, {"p95", r.metrics.llm_wait_ms.p95},
+                                   {"max", r.metrics.llm_wait_ms.max}}}};
   Json steps = Json::array();
   for (const auto& s : run.steps) {
     Json path = Json::array();
@@ -64,11 +66,13 @@ std::string format_outcome(const EpisodeRun& run) {
                 "outcome:      %s (%s: %s)\n"
                 "SPL %.3f  SoftSPL %.3f  DTS %.2f m  path %.2f m (shortest %.2f m)\n"
                 "steps %d  collisions %d  invalid commands %d\n"
-                "planning ms: mean %.2f  p95 %.2f  max %.2f   wall %.2f s\n",
+                "planning ms: mean %.2f  p95 %.2f  max %.2f   wall %.2f s\n"
+                "llm wait ms: mean %.2f  p95 %.2f  max %.2f   (part of planning ms)\n",
                 r.planner.c_str(), r.instruction.c_str(), r.parsed_category.c_str(), r.goal_category.c_str(),
                 r.parse_ok ? "" : ", MISPARSED", m.success ? "SUCCESS" : "FAILURE", to_string(r.termination),
                 r.stop_reason.c_str(), m.spl, m.soft_spl, m.dts, m.path_length, m.start_distance, m.steps, m.collisions,
-                r.invalid_commands, m.planning_ms.mean, m.planning_ms.p95, m.planning_ms.max, r.wall_s);
+                r.invalid_commands, m.planning_ms.mean, m.planning_ms.p95, m.planning_ms.max, r.wall_s,
+                m.llm_wait_ms.mean, m.llm_wait_ms.p95, m.llm_wait_ms.max);
   return buf;
 }
 

@@ -53,9 +53,10 @@ Observation EpisodeSimulator::observe() {
   return obs;
 }
 
-ApplyOutcome EpisodeSimulator::apply(const Command& command, double planning_ms) {
+ApplyOutcome EpisodeSimulator::apply(const Command& command, double planning_ms, double llm_wait_ms) {
   if (done_) throw Error("episode simulator: apply() after the episode ended");
   trajectory_.planning_ms.push_back(planning_ms);
+  trajectory_.llm_wait_ms.push_back(llm_wait_ms);
   ApplyOutcome outcome;
   if (command.stop) {
     stopped_ = trajectory_.stopped = true;

@@ -37,7 +37,8 @@ class EpisodeSimulator {
   Observation observe();
   /// Executes the command of the current cycle; `planning_ms` is what the planner took for it.
   /// Throws ssr::Error once done().
-  ApplyOutcome apply(const Command& command, double planning_ms = 0);
+  /// `llm_wait_ms` is the part of it spent waiting on an LLM.
+  ApplyOutcome apply(const Command& command, double planning_ms = 0, double llm_wait_ms = 0);
 
   bool done() const { return done_; }
   int cycle() const { return cycle_; }

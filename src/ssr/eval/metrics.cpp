@@ -67,6 +67,7 @@ EpisodeMetrics compute_metrics(const TrajectorySummary& trajectory, const GoalDi
   }
   m.soft_spl = progress * efficiency;
   m.planning_ms = timing_stats(trajectory.planning_ms);
+  m.llm_wait_ms = timing_stats(trajectory.llm_wait_ms);
   return m;
 }
 

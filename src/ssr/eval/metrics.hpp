@@ -32,6 +32,7 @@ struct TrajectorySummary {
   bool stopped = false;            ///< the policy issued `stop` (running out of steps is not stopping)
   int collisions = 0;
   std::vector<double> planning_ms; ///< wall time of each Policy::step call
+  std::vector<double> llm_wait_ms; ///< of that, time spent waiting on an LLM (empty = none recorded)
 };
 
 struct TimingStats {
@@ -50,6 +51,7 @@ struct EpisodeMetrics {
   int steps = 0;
   int collisions = 0;
   TimingStats planning_ms;
+  TimingStats llm_wait_ms;     ///< per cycle, part of planning_ms (0 with kb or async LLM requests)
 };
 
 /// Sum of the lengths of consecutive segments.

@@ -32,15 +32,18 @@ std::string signed_ci(const Interval& i, int digits, double scale = 1.0) {
 
 std::string main_table(const Report& report) {
   const std::string ci = fixed(100.0 * report.options.bootstrap.confidence, 0) + " % CI";
+  const bool waited = any_llm_wait(report.summaries);  // the column only where an LLM was waited on
   std::string md = "| Method | Episodes | SR (%) [" + ci + "] | SPL [" + ci + "] | SoftSPL [" + ci + "] | DTS (m) [" + ci +
-                   "] | Steps | Plan ms (p95) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+                   "] | Steps | Plan ms (p95) |" + (waited ? " LLM wait ms (p95) |" : "") +
+                   "\n|---|---:|---:|---:|---:|---:|---:|---:|" + (waited ? "---:|" : "") + "\n";
   for (std::size_t k = 0; k < report.summaries.size(); ++k) {
     const auto& s = report.summaries[k];
     const auto& i = report.intervals[k];
     const std::string label = s.planner == "oracle" ? "oracle (upper bound)" : s.planner;
     md += "| " + label + " | " + std::to_string(s.episodes) + " | " + with_ci(i.sr, 1, 100.0) + " | " +
           with_ci(i.spl, 3) + " | " + with_ci(i.soft_spl, 3) + " | " + with_ci(i.dts, 2) + " | " +
-          fixed(s.mean_steps, 1) + " | " + fixed(s.planning_ms_p95, 2) + " |\n";
+          fixed(s.mean_steps, 1) + " | " + fixed(s.planning_ms_p95, 2) + " |" +
+          (waited ? " " + fixed(s.llm_wait_ms_p95, 2) + " |" : "") + "\n";
   }
   return md;
 }
@@ -100,7 +103,10 @@ std::string report_to_markdown(const Report& report) {
         "; the paired comparison resamples episodes as pairs.\n";
   md += "- SR: stopped within the success distance of a goal instance. SPL/SoftSPL: Habitat definitions. DTS: "
         "geodesic distance to the nearest goal view cell at the end (episodes whose end is unreachable left out). "
-        "Plan ms (p95): mean over episodes of each episode's p95 planning time.\n";
+        "Plan ms (p95): mean over episodes of each episode's p95 planning time" +
+        std::string(any_llm_wait(report.summaries)
+                        ? "; LLM wait ms (p95): the same for the part of it spent waiting on an LLM.\n"
+                        : ".\n");
   md += "- Definitions: docs/evaluation.md; how to read this file: docs/reports.md.\n";
   return md;
 }

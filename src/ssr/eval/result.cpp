@@ -36,7 +36,8 @@ const char* out_of_range(const EpisodeResult& r) {
     return "distances must be finite and >= 0";
   }
   if (m.steps < 0 || m.collisions < 0 || r.invalid_commands < 0) return "counts must be >= 0";
-  if (!length(r.wall_s) || !length(m.planning_ms.mean) || !length(m.planning_ms.p95) || !length(m.planning_ms.max)) {
+  if (!length(r.wall_s) || !length(m.planning_ms.mean) || !length(m.planning_ms.p95) || !length(m.planning_ms.max) ||
+      !length(m.llm_wait_ms.mean) || !length(m.llm_wait_ms.p95) || !length(m.llm_wait_ms.max)) {
     return "times must be finite and >= 0";
   }
   return nullptr;
@@ -88,6 +89,7 @@ std::string result_to_json_line(const EpisodeResult& r) {
   j["termination"] = to_string(r.termination);
   j["stop_reason"] = r.stop_reason;
   j["planning_ms"] = {{"mean", m.planning_ms.mean}, {"p95", m.planning_ms.p95}, {"max", m.planning_ms.max}};
+  j["llm_wait_ms"] = {{"mean", m.llm_wait_ms.mean}, {"p95", m.llm_wait_ms.p95}, {"max", m.llm_wait_ms.max}};
   j["wall_s"] = r.wall_s;
   j["counters"] = r.counters;
   return j.dump(-1, ' ', false, Json::error_handler_t::replace);
@@ -122,6 +124,11 @@ EpisodeResult result_from_json_line(const std::string& line, const std::string& 
     m.planning_ms.mean = j.at("planning_ms").at("mean").get<double>();
     m.planning_ms.p95 = j.at("planning_ms").at("p95").get<double>();
     m.planning_ms.max = j.at("planning_ms").at("max").get<double>();
+    if (j.contains("llm_wait_ms")) {  // absent in results written before it was recorded: no wait
+      m.llm_wait_ms.mean = j.at("llm_wait_ms").at("mean").get<double>();
+      m.llm_wait_ms.p95 = j.at("llm_wait_ms").at("p95").get<double>();
+      m.llm_wait_ms.max = j.at("llm_wait_ms").at("max").get<double>();
+    }
     r.wall_s = j.at("wall_s").get<double>();
     r.counters = j.at("counters").get<std::map<std::string, std::int64_t>>();
     if (const char* bad = out_of_range(r)) throw Error(source + ": malformed result line: " + bad);

@@ -158,12 +158,14 @@ EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const Pl
     while (!world.done()) {
       const int cycle = world.cycle();
       const Observation obs = world.observe();
+      const double waited_before = reasoning::llm_wait_ms_on_this_thread();
       const auto t0 = std::chrono::steady_clock::now();
       const Command command = policy->step(obs);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      const double llm_ms = reasoning::llm_wait_ms_on_this_thread() - waited_before;
       if (observer) observer->on_step(cycle, obs, *policy);
       r.stop_reason = command.reason;
-      const ApplyOutcome outcome = world.apply(command, ms);
+      const ApplyOutcome outcome = world.apply(command, ms, llm_ms);
       if (options.record_steps) run.steps.push_back(make_step_record(cycle, obs, command, is_goal, ms, outcome));
     }
     r.termination = world.termination();

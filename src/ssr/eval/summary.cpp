@@ -58,6 +58,8 @@ std::vector<PlannerSummary> summarize(const std::vector<EpisodeResult>& results,
       total_steps += m.steps;
       p95_sum += m.planning_ms.p95;
       s.planning_ms_max = std::max(s.planning_ms_max, m.planning_ms.max);
+      s.llm_wait_ms_p95 += m.llm_wait_ms.p95;
+      s.llm_wait_ms_max = std::max(s.llm_wait_ms_max, m.llm_wait_ms.max);
       if (!r->parse_ok) ++s.misparsed;
       auto& c = s.categories[r->goal_category];
       ++c.episodes;
@@ -74,10 +76,15 @@ std::vector<PlannerSummary> summarize(const std::vector<EpisodeResult>& results,
     s.mean_path_length /= n;
     s.planning_ms_mean = total_steps > 0 ? ms_weighted / static_cast<double>(total_steps) : 0.0;
     s.planning_ms_p95 = p95_sum / n;
+    s.llm_wait_ms_p95 /= n;
     for (auto& [cat, c] : s.categories) c.sr = c.episodes ? static_cast<double>(c.successes) / c.episodes : 0.0;
     out.push_back(std::move(s));
   }
   return out;
+}
+
+bool any_llm_wait(const std::vector<PlannerSummary>& summaries) {
+  return std::any_of(summaries.begin(), summaries.end(), [](const PlannerSummary& s) { return s.llm_wait_ms_max > 0; });
 }
 
 std::string summary_to_json(const std::vector<PlannerSummary>& summaries) {
@@ -98,6 +105,8 @@ std::string summary_to_json(const std::vector<PlannerSummary>& summaries) {
     j["planning_ms_mean"] = s.planning_ms_mean;
     j["planning_ms_p95"] = s.planning_ms_p95;
     j["planning_ms_max"] = s.planning_ms_max;
+    j["llm_wait_ms_p95"] = s.llm_wait_ms_p95;
+    j["llm_wait_ms_max"] = s.llm_wait_ms_max;
     j["misparsed"] = s.misparsed;
     Json cats = Json::object();
     for (const auto& [cat, c] : s.categories) {
@@ -114,14 +123,18 @@ std::string summary_to_json(const std::vector<PlannerSummary>& summaries) {
 
 std::string summary_to_markdown(const std::vector<PlannerSummary>& summaries) {
   std::string md = "# Object navigation results\n\n";
-  md += "| Method | Episodes | SR (%) | SPL | SoftSPL | DTS (m) | Steps | Collisions | Plan ms (mean) | Plan ms (p95) |\n";
-  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  // Only a run that waited on an LLM gets the column, so kb summaries read as they always did.
+  const bool waited = any_llm_wait(summaries);
+  md += "| Method | Episodes | SR (%) | SPL | SoftSPL | DTS (m) | Steps | Collisions | Plan ms (mean) | Plan ms (p95) |";
+  md += waited ? " LLM wait ms (p95) |\n" : "\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
+  md += waited ? "---:|\n" : "\n";
   for (const auto& s : summaries) {
     const std::string label = s.planner == "oracle" ? "oracle (upper bound)" : s.planner;
     md += "| " + label + " | " + std::to_string(s.episodes) + " | " + fixed(100.0 * s.sr, 1) + " | " +
           fixed(s.spl, 3) + " | " + fixed(s.soft_spl, 3) + " | " + fixed(s.dts, 2) + " | " + fixed(s.mean_steps, 1) +
           " | " + fixed(s.mean_collisions, 1) + " | " + fixed(s.planning_ms_mean, 2) + " | " +
-          fixed(s.planning_ms_p95, 2) + " |\n";
+          fixed(s.planning_ms_p95, 2) + " |" + (waited ? " " + fixed(s.llm_wait_ms_p95, 2) + " |" : "") + "\n";
   }
   std::set<std::string> categories;
   for (const auto& s : summaries) {

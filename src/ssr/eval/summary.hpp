@@ -32,6 +32,8 @@ struct PlannerSummary {
   double planning_ms_mean = 0;  ///< step-weighted mean of per-step planning time
   double planning_ms_p95 = 0;   ///< mean over episodes of each episode's p95
   double planning_ms_max = 0;   ///< max over all steps
+  double llm_wait_ms_p95 = 0;   ///< mean over episodes of each episode's p95 LLM wait (part of planning)
+  double llm_wait_ms_max = 0;   ///< max over all steps
   int misparsed = 0;            ///< parsed category != goal category (incl. parse errors)
   std::map<std::string, CategorySummary> categories;
 };
@@ -40,6 +42,8 @@ struct PlannerSummary {
 std::vector<PlannerSummary> summarize(const std::vector<EpisodeResult>& results,
                                       const std::vector<std::string>& planner_order = {});
 
+/// True when some step of some planner waited on an LLM (the tables then show "LLM wait ms (p95)").
+bool any_llm_wait(const std::vector<PlannerSummary>& summaries);
 std::string summary_to_json(const std::vector<PlannerSummary>& summaries);
 std::string summary_to_markdown(const std::vector<PlannerSummary>& summaries);
 /// Writes DIR/summary.json and DIR/summary.md atomically.

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ssr/reasoning/caching_reasoner.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <chrono>
 #include <cmath>
 #include <unordered_map>
 
@@ -27,7 +30,16 @@ std::size_t capacity_of(const ReasoningOptions& o) {
 
 bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
 
+// Time this thread spent blocked on a slow (LLM) backend; llm_wait_ms_on_this_thread() reads it.
+thread_local double t_llm_wait_ms = 0;
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace
+
+double llm_wait_ms_on_this_thread() { return t_llm_wait_ms; }
 
 CachingReasoner::CachingReasoner(ReasoningBackend backend, std::shared_ptr<const KnowledgeBase> kb,
                                  const ReasoningOptions& options, std::shared_ptr<const Clock> clock)
@@ -36,13 +48,19 @@ CachingReasoner::CachingReasoner(ReasoningBackend backend, std::shared_ptr<const
       clock_(std::move(clock)),
       prefix_(backend_.name + "|" + backend_.model + "|" + backend_.version + "|"),
       parse_cache_(capacity_of(options), ttl_of(options), clock_),
-      relevance_cache_(capacity_of(options), ttl_of(options), clock_) {
+      relevance_cache_(capacity_of(options), ttl_of(options), clock_),
+      async_(options.llm_mode == "async" && backend_.instant_scorer != nullptr) {
   if (!backend_.parser || !backend_.scorer) throw Error("reasoning: backend '" + backend_.name + "' is incomplete");
   if (!kb_) throw Error("reasoning: no knowledge base");
   if (!options.cache_file.empty()) {
     file_ = std::make_unique<CacheFile>(options.cache_file);
     load_file(*clock_, ttl_of(options));
   }
+}
+
+CachingReasoner::~CachingReasoner() {
+  if (backend_.cancel) backend_.cancel();  // the request in flight ends now, not at its deadline
+  worker_.shutdown();
 }
 
 void CachingReasoner::load_file(const Clock& clock, Clock::TimePoint::duration ttl) {
@@ -87,6 +105,15 @@ Goal CachingReasoner::parse(std::string_view instruction) {
     return Goal{*hit, std::string(instruction)};
   }
   count(&ReasoningStats::cache_misses);
+  // Parsing precedes the first cycle (the goal is its input), so it is waited on in both modes.
+  const auto t0 = std::chrono::steady_clock::now();
+  struct AddWait {  // also when parse() throws
+    bool slow;
+    std::chrono::steady_clock::time_point t0;
+    ~AddWait() {
+      if (slow) t_llm_wait_ms += ms_since(t0);
+    }
+  } add_wait{backend_.instant_scorer != nullptr, t0};
   Goal goal = backend_.parser->parse(instruction);  // throws on no known object: nothing cached
   parse_cache_.put(key, goal.category);
   persist(key, {{"category", goal.category}});
@@ -94,62 +121,131 @@ Goal CachingReasoner::parse(std::string_view instruction) {
   return goal;
 }
 
-std::vector<Relevance> CachingReasoner::relevance(std::string_view target, const std::vector<std::string>& labels) {
+CachingReasoner::Lookup CachingReasoner::lookup(std::string_view target, const std::vector<std::string>& labels) {
   const std::string target_key = prefix_ + std::string(kRelevanceTag) + normalize_phrase(target) + "|";
-  std::vector<Relevance> out(labels.size());
-  std::vector<std::string> keys(labels.size());
-  std::vector<std::string> batch;                      // uncached labels, each once
-  std::unordered_map<std::string, std::size_t> slot;   // key -> index in batch
+  Lookup l;
+  l.out.resize(labels.size());
+  l.keys.resize(labels.size());
   std::int64_t hits = 0, misses = 0, meaningless = 0;
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    out[i].label = labels[i];
+    l.out[i].label = labels[i];
     const std::string phrase = normalize_phrase(labels[i]);
     if (kb_->is_meaningless_normalized(phrase) || phrase.empty()) {
-      out[i].reason = "meaningless label";
+      l.out[i].reason = "meaningless label";
       ++meaningless;
       continue;
     }
-    keys[i] = target_key + phrase;
-    if (auto hit = relevance_cache_.get(keys[i])) {
-      out[i].score = hit->score;
-      out[i].reason = hit->reason;
+    l.keys[i] = target_key + phrase;
+    if (auto hit = relevance_cache_.get(l.keys[i])) {
+      l.out[i].score = hit->score;
+      l.out[i].reason = hit->reason;
       ++hits;
-    } else if (slot.count(keys[i])) {
+    } else if (l.slot.count(l.keys[i])) {
       ++hits;  // a duplicate within this call is answered by the same backend query
     } else {
       ++misses;
-      slot.emplace(keys[i], batch.size());
-      batch.push_back(labels[i]);
+      l.slot.emplace(l.keys[i], l.batch.size());
+      l.batch.push_back(labels[i]);
+      l.batch_keys.push_back(l.keys[i]);
     }
   }
-  {
-    std::lock_guard lock(stats_mutex_);
-    stats_.relevance_queries += static_cast<std::int64_t>(labels.size());
-    stats_.cache_hits += hits;
-    stats_.cache_misses += misses;
-    stats_.meaningless_filtered += meaningless;
-  }
-  if (batch.empty()) return out;
-  const std::vector<Relevance> answers = backend_.scorer->score(target, batch);
+  std::lock_guard lock(stats_mutex_);
+  stats_.relevance_queries += static_cast<std::int64_t>(labels.size());
+  stats_.cache_hits += hits;
+  stats_.cache_misses += misses;
+  stats_.meaningless_filtered += meaningless;
+  return l;
+}
+
+std::vector<Relevance> CachingReasoner::ask_backend(RelevanceScorer& scorer, std::string_view target,
+                                                    const std::vector<std::string>& batch) {
+  std::vector<Relevance> answers = scorer.score(target, batch);
   if (answers.size() != batch.size())
     throw Error("reasoning: backend '" + backend_.name + "' answered " + std::to_string(answers.size()) +
                 " scores for " + std::to_string(batch.size()) + " labels");
-  for (const auto& [key, b] : slot) {
-    relevance_cache_.put(key, CachedRelevance{answers[b].score, answers[b].reason});
+  return answers;
+}
+
+void CachingReasoner::store(const std::vector<std::string>& batch_keys, const std::vector<Relevance>& answers) {
+  for (std::size_t b = 0; b < batch_keys.size(); ++b) {
+    relevance_cache_.put(batch_keys[b], CachedRelevance{answers[b].score, answers[b].reason});
     // A fallback answer (LLM unreachable) is kept for this run but not written to the file, so a
     // rerun with the server back asks the LLM again.
     if (starts_with(answers[b].reason, kFallbackReasonPrefix)) continue;
-    persist(key, {{"score", answers[b].score ? nlohmann::json(*answers[b].score) : nlohmann::json()},
-                  {"reason", answers[b].reason}});
+    persist(batch_keys[b], {{"score", answers[b].score ? nlohmann::json(*answers[b].score) : nlohmann::json()},
+                            {"reason", answers[b].reason}});
   }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (keys[i].empty() || out[i].score || !out[i].reason.empty()) continue;
-    const auto it = slot.find(keys[i]);
-    if (it == slot.end()) continue;
-    out[i].score = answers[it->second].score;
-    out[i].reason = answers[it->second].reason;
+}
+
+void CachingReasoner::fill(Lookup& l, const std::vector<Relevance>& answers, bool pending) {
+  for (std::size_t i = 0; i < l.out.size(); ++i) {
+    if (l.keys[i].empty() || l.out[i].score || !l.out[i].reason.empty()) continue;
+    const auto it = l.slot.find(l.keys[i]);
+    if (it == l.slot.end()) continue;
+    l.out[i].score = answers[it->second].score;
+    l.out[i].reason = answers[it->second].reason;
+    l.out[i].pending = pending;
   }
-  return out;
+}
+
+std::vector<Relevance> CachingReasoner::relevance(std::string_view target, const std::vector<std::string>& labels) {
+  Lookup l = lookup(target, labels);
+  if (l.batch.empty()) return l.out;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Relevance> answers = ask_backend(*backend_.scorer, target, l.batch);
+  if (backend_.instant_scorer) t_llm_wait_ms += ms_since(t0);  // only a slow backend is waited on
+  store(l.batch_keys, answers);
+  fill(l, answers, false);
+  return l.out;
+}
+
+std::vector<Relevance> CachingReasoner::relevance_now(std::string_view target, const std::vector<std::string>& labels) {
+  if (!async_) return relevance(target, labels);
+  Lookup l = lookup(target, labels);
+  if (l.batch.empty()) return l.out;
+  const std::vector<Relevance> now = ask_backend(*backend_.instant_scorer, target, l.batch);
+  // Only the labels no earlier call has queued go to the worker: one request per label.
+  std::vector<std::string> ask, ask_keys;
+  {
+    std::lock_guard lock(in_flight_mutex_);
+    for (std::size_t b = 0; b < l.batch.size(); ++b) {
+      if (!in_flight_.insert(l.batch_keys[b]).second) continue;
+      if (relevance_cache_.get(l.batch_keys[b])) {  // answered since lookup(): no second request
+        in_flight_.erase(l.batch_keys[b]);
+        continue;
+      }
+      ask.push_back(l.batch[b]);
+      ask_keys.push_back(l.batch_keys[b]);
+    }
+  }
+  if (!ask.empty()) {
+    const bool queued = worker_.post([this, t = std::string(target), ask, ask_keys] {
+      answer_in_background(t, ask, ask_keys);
+    });
+    if (queued) {
+      count(&ReasoningStats::async_requests);
+    } else {
+      std::lock_guard lock(in_flight_mutex_);
+      for (const auto& k : ask_keys) in_flight_.erase(k);
+    }
+  }
+  fill(l, now, true);
+  std::int64_t pending = 0;
+  for (const auto& r : l.out) pending += r.pending ? 1 : 0;
+  count(&ReasoningStats::pending_answers, pending);
+  return l.out;
+}
+
+void CachingReasoner::answer_in_background(const std::string& target, const std::vector<std::string>& labels,
+                                           const std::vector<std::string>& keys) {
+  // Nothing may escape a worker job: a failure leaves the labels uncached, so a later cycle asks again.
+  try {
+    store(keys, ask_backend(*backend_.scorer, target, labels));
+  } catch (const std::exception& e) {
+    spdlog::warn("reasoning: background relevance request for '{}' failed: {}", target, e.what());
+  }
+  std::lock_guard lock(in_flight_mutex_);
+  for (const auto& k : keys) in_flight_.erase(k);
 }
 
 bool CachingReasoner::is_meaningless(std::string_view label) const { return kb_->is_meaningless(label); }

@@ -37,6 +37,15 @@ std::size_t append_body(char* data, std::size_t size, std::size_t count, void* u
   return n;
 }
 
+// libcurl calls this often while it waits (about once a second when nothing moves); a non-zero
+// return aborts the transfer with CURLE_ABORTED_BY_CALLBACK.
+int abort_if_cancelled(void* user, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
+  const auto* cancel = static_cast<const std::atomic<bool>*>(user);
+  return cancel && cancel->load() ? 1 : 0;
+}
+
+bool cancelled(const CallBounds& b) { return b.cancel && b.cancel->load(); }
+
 struct CurlDeleter {
   void operator()(CURL* c) const { curl_easy_cleanup(c); }
 };
@@ -64,7 +73,7 @@ std::string no_proxy_list() {
 }
 
 Attempt post_once(const LlmHttpOptions& o, const std::string& no_proxy, const std::string& payload,
-                  double timeout_s) {
+                  double timeout_s, const std::atomic<bool>* cancel) {
   Attempt a;
   std::unique_ptr<CURL, CurlDeleter> curl(curl_easy_init());
   if (!curl) {
@@ -88,11 +97,17 @@ Attempt post_once(const LlmHttpOptions& o, const std::string& no_proxy, const st
   curl_easy_setopt(c, CURLOPT_TIMEOUT_MS, to_ms(timeout_s));
   curl_easy_setopt(c, CURLOPT_WRITEFUNCTION, append_body);
   curl_easy_setopt(c, CURLOPT_WRITEDATA, &a.body);
+  if (cancel) {
+    curl_easy_setopt(c, CURLOPT_NOPROGRESS, 0L);
+    curl_easy_setopt(c, CURLOPT_XFERINFOFUNCTION, abort_if_cancelled);
+    curl_easy_setopt(c, CURLOPT_XFERINFODATA, const_cast<std::atomic<bool>*>(cancel));
+  }
   const CURLcode rc = curl_easy_perform(c);
   if (rc != CURLE_OK) {
-    a.failure = rc == CURLE_OPERATION_TIMEDOUT ? LlmFailure::kTimeout
-                : rc == CURLE_WRITE_ERROR      ? LlmFailure::kBadResponse
-                                               : LlmFailure::kConnect;
+    a.failure = rc == CURLE_OPERATION_TIMEDOUT     ? LlmFailure::kTimeout
+                : rc == CURLE_WRITE_ERROR          ? LlmFailure::kBadResponse
+                : rc == CURLE_ABORTED_BY_CALLBACK  ? LlmFailure::kCancelled
+                                                   : LlmFailure::kConnect;
     a.error = std::string("curl: ") + curl_easy_strerror(rc);
     return a;
   }
@@ -162,6 +177,7 @@ const char* to_string(LlmFailure failure) {
     case LlmFailure::kHttpServer: return "server error";
     case LlmFailure::kHttpClient: return "request rejected";
     case LlmFailure::kBadResponse: return "bad response";
+    case LlmFailure::kCancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -193,23 +209,40 @@ LlmHttpClient::LlmHttpClient(LlmHttpOptions options) : options_(std::move(option
   init_curl_once();
 }
 
-ChatResult LlmHttpClient::chat(const nlohmann::json& body) const {
+ChatResult LlmHttpClient::chat(const nlohmann::json& body, const CallBounds& bounds) const {
   const std::string payload = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   using Seconds = std::chrono::duration<double>;
   const auto start = std::chrono::steady_clock::now();
-  const auto remaining_s = [&] {
-    return options_.total_timeout_s - Seconds(std::chrono::steady_clock::now() - start).count();
-  };
+  const auto own_deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        Seconds(options_.total_timeout_s));
+  const auto deadline = std::min(own_deadline, bounds.deadline);
+  const auto remaining_s = [&] { return Seconds(deadline - std::chrono::steady_clock::now()).count(); };
   ChatResult r;
+  if (cancelled(bounds) || remaining_s() < kMinAttemptS) {
+    r.failure = cancelled(bounds) ? LlmFailure::kCancelled : LlmFailure::kTimeout;
+    r.error = cancelled(bounds) ? "cancelled before sending" : "no time left before the request's deadline";
+    return r;
+  }
   double backoff = options_.retry_backoff_s;
   for (int attempt = 0; attempt <= options_.max_retries; ++attempt) {
     if (attempt > 0) {
-      // total_timeout_s bounds the whole call: no retry that could not finish inside it.
+      // The deadline bounds the whole call: no retry that could not finish inside it.
       if (remaining_s() <= backoff + kMinAttemptS) break;
-      std::this_thread::sleep_for(Seconds(backoff));
+      // Sleep in slices so a cancel (shutdown) does not wait for the backoff.
+      const auto wake = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(Seconds(backoff));
+      while (!cancelled(bounds) && std::chrono::steady_clock::now() < wake) {
+        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(
+            std::chrono::milliseconds(10), wake - std::chrono::steady_clock::now()));
+      }
+      if (cancelled(bounds)) {
+        r.failure = LlmFailure::kCancelled;
+        r.error = "cancelled between retries";
+        break;
+      }
       backoff *= 2.0;
     }
-    Attempt a = post_once(options_, no_proxy_, payload, std::max(kMinAttemptS, remaining_s()));
+    Attempt a = post_once(options_, no_proxy_, payload, std::max(kMinAttemptS, remaining_s()), bounds.cancel);
     ++r.attempts;
     r.http_status = a.status;
     r.failure = a.failure;

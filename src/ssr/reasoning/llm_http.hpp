@@ -4,7 +4,11 @@
 // connect and total timeouts always set (CURLOPT_NOSIGNAL, so it is safe in threads), bounded
 // retries with exponential backoff on connection errors, timeouts and HTTP 5xx (never on 4xx),
 // all inside one deadline: a call never takes longer than total_timeout_s, retries included.
+// A caller can bound a call further (an earlier deadline shared by several calls of one request)
+// and cancel it from another thread (libcurl's progress callback polls the flag).
 // Expected failures are returned in ChatResult, never thrown. Thread-safe: no shared handles.
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <string>
 
@@ -23,7 +27,7 @@ struct LlmHttpOptions {
 };
 
 /// Why a chat call did not produce an answer text.
-enum class LlmFailure { kNone, kConnect, kTimeout, kHttpServer, kHttpClient, kBadResponse };
+enum class LlmFailure { kNone, kConnect, kTimeout, kHttpServer, kHttpClient, kBadResponse, kCancelled };
 const char* to_string(LlmFailure failure);
 
 struct ChatResult {
@@ -39,12 +43,18 @@ struct ChatResult {
   bool ok() const { return failure == LlmFailure::kNone; }
 };
 
+/// Limits a caller puts on one chat call on top of LlmHttpOptions::total_timeout_s.
+struct CallBounds {
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  const std::atomic<bool>* cancel = nullptr;  ///< when it turns true the call ends with kCancelled
+};
+
 class LlmHttpClient {
  public:
   /// Throws ssr::Error on invalid options.
   explicit LlmHttpClient(LlmHttpOptions options);
   /// Posts `body` (a chat-completions request) and extracts the first choice's message content.
-  ChatResult chat(const nlohmann::json& body) const;
+  ChatResult chat(const nlohmann::json& body, const CallBounds& bounds = {}) const;
   const LlmHttpOptions& options() const { return options_; }
 
  private:

@@ -53,8 +53,18 @@ nlohmann::json request_body(const ReasoningOptions& o, const ChatPrompt& p) {
 
 LlmSession::LlmSession(const ReasoningOptions& options) : options_(options), client_(http_options(options)) {}
 
-LlmSession::Reply LlmSession::ask(const ChatPrompt& prompt) {
+LlmSession::Deadline LlmSession::request_deadline() const {
+  return std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(options_.total_timeout_s));
+}
+
+LlmSession::Reply LlmSession::ask(const ChatPrompt& prompt, Deadline deadline) {
   Reply reply;
+  if (cancelled_) {
+    reply.failure = to_string(LlmFailure::kCancelled);
+    reply.detail = "the reasoner is shutting down";
+    return reply;
+  }
   {
     std::lock_guard lock(mutex_);
     if (options_.breaker_failures > 0 && consecutive_transport_failures_ >= options_.breaker_failures &&
@@ -64,7 +74,7 @@ LlmSession::Reply LlmSession::ask(const ChatPrompt& prompt) {
       return reply;
     }
   }
-  const ChatResult r = client_.chat(request_body(options_, prompt));
+  const ChatResult r = client_.chat(request_body(options_, prompt), CallBounds{deadline, &cancelled_});
   std::lock_guard lock(mutex_);
   stats_.llm_requests += r.attempts;
   stats_.llm_failures += r.failed_attempts;
@@ -84,7 +94,9 @@ LlmSession::Reply LlmSession::ask(const ChatPrompt& prompt) {
     reply.kind = Reply::Kind::kBadResponse;
     return reply;
   }
-  if (r.failure != LlmFailure::kHttpClient) {
+  // A rejected request says nothing about the server's health, a cancel or a request whose
+  // deadline passed before anything was sent nothing at all.
+  if (r.failure != LlmFailure::kHttpClient && r.failure != LlmFailure::kCancelled && r.attempts > 0) {
     ++consecutive_transport_failures_;
     breaker_open_until_ = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -102,7 +114,7 @@ void LlmSession::count_invalid_answer(const std::string& kind, const std::string
 void LlmSession::count_fallback(std::int64_t queries, const std::string& kind, const std::string& detail) {
   std::lock_guard lock(mutex_);
   stats_.fallbacks += queries;
-  warn_once(kind, detail);
+  if (kind != to_string(LlmFailure::kCancelled)) warn_once(kind, detail);  // a shutdown is no server trouble
 }
 
 void LlmSession::warn_once(const std::string& kind, const std::string& detail) {

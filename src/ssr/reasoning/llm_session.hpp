@@ -31,8 +31,13 @@ class LlmSession {
     std::string failure;  ///< short failure kind otherwise (for the warning)
     std::string detail;
   };
-  /// One chat call (with the client's retries); never throws for server trouble.
-  Reply ask(const ChatPrompt& prompt);
+  using Deadline = std::chrono::steady_clock::time_point;
+  /// The deadline of a request starting now: now + total_timeout_s.
+  Deadline request_deadline() const;
+  /// One chat call (with the client's retries), ending by `deadline`; never throws for server trouble.
+  Reply ask(const ChatPrompt& prompt, Deadline deadline);
+  /// Ends calls in flight (they answer kUnavailable "cancelled") and every later one. Thread-safe.
+  void cancel() { cancelled_ = true; }
 
   /// An answer that could not be used (unparseable, out-of-range, unknown category).
   void count_invalid_answer(const std::string& kind, const std::string& detail);
@@ -47,6 +52,7 @@ class LlmSession {
 
   ReasoningOptions options_;
   LlmHttpClient client_;
+  std::atomic<bool> cancelled_{false};
   mutable std::mutex mutex_;
   ReasoningStats stats_;
   std::set<std::string> warned_;

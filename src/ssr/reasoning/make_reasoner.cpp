@@ -52,7 +52,8 @@ std::shared_ptr<Reasoner> make_reasoner(const ReasoningOptions& options) {
     OpenAiBackend llm = make_openai_backend(options, parser, scorer);
     // The fallback's knowledge is part of the version: a fallback answer may be cached too.
     backend = ReasoningBackend{"openai", options.llm_model, prompts_version() + "-" + kb->version(),
-                               std::move(llm.parser), std::move(llm.scorer), std::move(llm.stats)};
+                               std::move(llm.parser), std::move(llm.scorer), std::move(llm.stats), scorer,
+                               std::move(llm.cancel)};
   }
   return std::make_shared<CachingReasoner>(std::move(backend), kb, options);
 }

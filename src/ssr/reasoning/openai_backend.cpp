@@ -26,10 +26,11 @@ class OpenAiParser final : public InstructionParser {
   Goal parse(std::string_view instruction) override {
     const std::vector<std::string> known = fallback_->known_categories();
     const ChatPrompt prompt = render_parse_prompt(instruction, known);
+    const LlmSession::Deadline deadline = session_->request_deadline();  // the whole parse, re-asks included
     std::string why = "no answer";
     std::string detail;
     for (int attempt = 0; attempt < kAnswerAttempts; ++attempt) {
-      const LlmSession::Reply reply = session_->ask(prompt);
+      const LlmSession::Reply reply = session_->ask(prompt, deadline);
       if (reply.kind == LlmSession::Reply::Kind::kUnavailable) {
         why = reply.failure;
         detail = reply.detail;
@@ -106,10 +107,11 @@ class OpenAiScorer final : public RelevanceScorer {
       }
     }
     const std::size_t batch = session_->options().max_labels_per_request;
+    const LlmSession::Deadline deadline = session_->request_deadline();  // every chunk shares one deadline
     for (std::size_t begin = 0; begin < order.size(); begin += batch) {
       const std::vector<std::string> chunk(order.begin() + static_cast<std::ptrdiff_t>(begin),
                                            order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), begin + batch)));
-      score_chunk(target, chunk, pending, fallback, out);
+      score_chunk(target, chunk, pending, fallback, out, deadline);
     }
     return out;
   }
@@ -117,11 +119,11 @@ class OpenAiScorer final : public RelevanceScorer {
  private:
   void score_chunk(std::string_view target, std::vector<std::string> chunk,
                    const std::map<std::string, std::vector<std::size_t>>& pending, const std::vector<Relevance>& fallback,
-                   std::vector<Relevance>& out) {
+                   std::vector<Relevance>& out, LlmSession::Deadline deadline) {
     std::string why = "no answer";
     std::string detail;
     for (int attempt = 0; attempt < kAnswerAttempts && !chunk.empty(); ++attempt) {
-      const LlmSession::Reply reply = session_->ask(render_relevance_prompt(target, chunk));
+      const LlmSession::Reply reply = session_->ask(render_relevance_prompt(target, chunk), deadline);
       if (reply.kind == LlmSession::Reply::Kind::kUnavailable) {
         why = reply.failure;
         detail = reply.detail;
@@ -175,6 +177,7 @@ OpenAiBackend make_openai_backend(const ReasoningOptions& options, std::shared_p
   b.parser = std::make_shared<OpenAiParser>(session, std::move(fallback_parser));
   b.scorer = std::make_shared<OpenAiScorer>(session, std::move(fallback_scorer));
   b.stats = [session] { return session->stats(); };
+  b.cancel = [session] { session->cancel(); };
   return b;
 }
 

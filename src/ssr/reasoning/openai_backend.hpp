@@ -20,6 +20,7 @@ struct OpenAiBackend {
   std::shared_ptr<InstructionParser> parser;
   std::shared_ptr<RelevanceScorer> scorer;
   std::function<ReasoningStats()> stats;  ///< LLM counters (requests, failures, fallbacks, tokens, latency)
+  std::function<void()> cancel;           ///< ends calls in flight and refuses new ones (shutdown)
 };
 
 /// Builds the parser and scorer. `fallback_parser` also canonicalises the LLM's category (an answer

@@ -20,6 +20,9 @@ struct Relevance {
   std::string label;
   std::optional<double> score;  ///< in [0, 1]; the target itself scores 1
   std::string reason;           ///< short explanation (level that decided it)
+  /// The knowledge base's score standing in for an LLM answer still in flight (relevance_now() in
+  /// async mode): ask again in a later cycle, the answer will then come from the cache.
+  bool pending = false;
 };
 
 struct ReasoningStats {
@@ -34,6 +37,8 @@ struct ReasoningStats {
   std::int64_t prompt_tokens = 0;
   std::int64_t completion_tokens = 0;
   double llm_latency_ms = 0;            ///< total
+  std::int64_t async_requests = 0;      ///< relevance batches handed to the background worker
+  std::int64_t pending_answers = 0;     ///< labels answered by the kb while their LLM answer was in flight
 };
 
 /// Free text -> canonical goal category. Throws ssr::Error when no known object is named, with
@@ -73,13 +78,25 @@ struct ReasoningOptions {
   bool json_mode = true;                  ///< send response_format {"type":"json_object"}
   int breaker_failures = 3;               ///< consecutive transport failures that open the breaker ...
   double breaker_cooldown_s = 30.0;       ///< ... which then skips the LLM (uses the fallback) this long
+  /// How a planner's relevance request (Reasoner::relevance_now) meets a slow backend: "async" (a
+  /// worker thread asks the LLM, the kb's score stands until the answer is cached) or "sync" (the
+  /// cycle waits for the answer, as reproducible as the server). relevance() and parse() always wait.
+  std::string llm_mode = "async";
 };
 
 class Reasoner {
  public:
   virtual ~Reasoner() = default;
   virtual Goal parse(std::string_view instruction) = 0;
+  /// Waits for the backend's answers (bounded by total_timeout_s per request, retries included).
   virtual std::vector<Relevance> relevance(std::string_view target, const std::vector<std::string>& labels) = 0;
+  /// What a planning cycle calls: never waits on an LLM in async mode. Cached answers as they are;
+  /// any other label gets the knowledge base's score marked `pending` and its LLM request is queued
+  /// (once; a later call finds the answer in the cache). In sync mode, or with a backend that
+  /// answers at once (kb), the same as relevance().
+  virtual std::vector<Relevance> relevance_now(std::string_view target, const std::vector<std::string>& labels) {
+    return relevance(target, labels);
+  }
   /// True for labels with no navigational meaning (wall, floor, object, ...).
   virtual bool is_meaningless(std::string_view label) const = 0;
   /// Canonical categories the backend knows (for suggestions and validation).
@@ -90,6 +107,10 @@ class Reasoner {
   virtual std::optional<std::string> canonical_category(std::string_view label) const = 0;
   virtual ReasoningStats stats() const = 0;
 };
+
+/// Milliseconds the calling thread has spent waiting on an LLM inside Reasoner calls so far (the
+/// difference around Policy::step is that cycle's LLM wait; 0 with kb or in async mode).
+double llm_wait_ms_on_this_thread();
 
 /// Builds a reasoner; throws ssr::Error on an unknown backend or invalid options.
 std::shared_ptr<Reasoner> make_reasoner(const ReasoningOptions& options = {});

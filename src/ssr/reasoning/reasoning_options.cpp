@@ -23,6 +23,7 @@ void read_reasoning_options(ConfigReader& r, ReasoningOptions& o) {
   r.get("json_mode", o.json_mode);
   r.get("breaker_failures", o.breaker_failures);
   r.get("breaker_cooldown_s", o.breaker_cooldown_s);
+  r.get("llm_mode", o.llm_mode);
 }
 
 bool reasoning_options_valid(const ReasoningOptions& o, std::string* error) {
@@ -43,6 +44,7 @@ bool reasoning_options_valid(const ReasoningOptions& o, std::string* error) {
   if (!(std::isfinite(o.retry_backoff_s) && o.retry_backoff_s >= 0)) return bad("retry_backoff_s: must be >= 0");
   if (o.breaker_failures < 1) return bad("breaker_failures: must be >= 1");
   if (!(std::isfinite(o.breaker_cooldown_s) && o.breaker_cooldown_s >= 0)) return bad("breaker_cooldown_s: must be >= 0");
+  if (o.llm_mode != "sync" && o.llm_mode != "async") return bad("llm_mode: \"" + o.llm_mode + "\" is not one of sync, async");
   return true;
 }
 

@@ -379,6 +379,10 @@ PlannerStats SemanticExplorer::stats() const {
   s.counters["labels_scored"] += sem.labels_scored;
   s.counters["cache_hits"] += sem.cache_hits;
   s.counters["meaningless_labels"] += sem.meaningless;
+  if (sem.provisional > 0) {  // only an async LLM run has these; kb results stay as they were
+    s.counters["llm_provisional_labels"] += sem.provisional;
+    s.counters["llm_answers_used"] += sem.llm_answers_used;
+  }
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -44,17 +45,22 @@ class RelevanceCache {
   /// Throws ssr::Error on a null reasoner.
   explicit RelevanceCache(std::shared_ptr<reasoning::Reasoner> reasoner);
   void reset(const std::string& target);
-  /// Scores the labels of `detections` not seen before in one Reasoner call.
+  /// Scores the labels of `detections` not seen before in one Reasoner::relevance_now() call,
+  /// together with the labels whose LLM answer was still pending (they keep the kb's score until
+  /// it arrives).
   void prepare(const std::vector<Detection>& detections);
   /// Relevance of a prepared label; nullopt if meaningless or never prepared.
   std::optional<double> relevance(const std::string& label) const;
   std::int64_t reasoning_calls() const { return calls_; }
   std::int64_t labels_scored() const { return labels_; }
+  /// Labels still scored by the kb because their LLM answer has not arrived.
+  const std::set<std::string>& pending() const { return pending_; }
 
  private:
   std::shared_ptr<reasoning::Reasoner> reasoner_;
   std::string target_;
   std::unordered_map<std::string, std::optional<double>> scores_;
+  std::set<std::string> pending_;
   std::int64_t calls_ = 0;
   std::int64_t labels_ = 0;
 };

@@ -16,6 +16,7 @@ void SemanticLayer::reset(const std::string& target) {
   target_ = target;
   buffer_.reset();
   relevance_.clear();
+  pending_.clear();
   memory_.clear();
   cloud_ = mapping::SemanticCloud();
   index_ = SemanticIndex();
@@ -25,23 +26,38 @@ void SemanticLayer::reset(const std::string& target) {
 void SemanticLayer::update(double time, const std::vector<Detection>& detections) {
   if (!enabled_) return;
   const mapping::BufferUpdate u = buffer_.update(time, detections);
-  // Relevance of labels never seen in this episode, in one batch.
-  std::vector<std::string> fresh;
+  // Relevance of labels never seen in this episode and of those still pending, in one batch.
+  std::vector<std::string> ask;
   for (const auto& label : u.new_labels) {
-    if (!relevance_.count(label)) fresh.push_back(label);
+    if (!relevance_.count(label)) ask.push_back(label);
   }
-  stats_.cache_hits += static_cast<std::int64_t>(u.accepted) - static_cast<std::int64_t>(fresh.size());
-  if (!fresh.empty()) {
-    const auto scored = reasoner_->relevance(target_, fresh);
-    ++stats_.reasoning_calls;
-    stats_.labels_scored += static_cast<std::int64_t>(fresh.size());
-    for (std::size_t i = 0; i < fresh.size(); ++i) {
-      std::optional<double> s = i < scored.size() ? scored[i].score : std::nullopt;
-      if (!s) ++stats_.meaningless;
-      relevance_[fresh[i]] = s;
+  const std::size_t fresh = ask.size();
+  stats_.cache_hits += static_cast<std::int64_t>(u.accepted) - static_cast<std::int64_t>(fresh);
+  ask.insert(ask.end(), pending_.begin(), pending_.end());
+  bool changed = fresh > 0;
+  if (!ask.empty()) {
+    const auto scored = reasoner_->relevance_now(target_, ask);
+    if (fresh > 0) {
+      ++stats_.reasoning_calls;
+      stats_.labels_scored += static_cast<std::int64_t>(fresh);
+    }
+    for (std::size_t i = 0; i < ask.size(); ++i) {
+      const std::optional<double> s = i < scored.size() ? scored[i].score : std::nullopt;
+      const bool pending = i < scored.size() && scored[i].pending;
+      if (i < fresh) {
+        if (!s) ++stats_.meaningless;
+        if (pending) {
+          pending_.insert(ask[i]);
+          ++stats_.provisional;
+        }
+      } else if (!pending) {  // the LLM's answer arrived: it replaces the kb's score from now on
+        pending_.erase(ask[i]);
+        ++stats_.llm_answers_used;
+        if (relevance_[ask[i]] != s) changed = true;
+      }
+      relevance_[ask[i]] = s;
     }
   }
-  bool changed = !fresh.empty();
   for (const auto& cell : u.changed_cells) {
     const auto best = buffer_.best(cell);
     if (!best) continue;
@@ -63,6 +79,11 @@ void SemanticLayer::update(double time, const std::vector<Detection>& detections
   for (const auto& p : cloud_.points()) pts.push_back({p.position.xy(), p.strength, p.label});
   index_ = SemanticIndex(std::move(pts));
   if (instance_radius_ > 0) instances_ = SemanticIndex::instances_of(index_, instance_radius_);
+}
+
+std::optional<double> SemanticLayer::relevance(const std::string& label) const {
+  const auto it = relevance_.find(label);
+  return it == relevance_.end() ? std::nullopt : it->second;
 }
 
 }  // namespace ssr::planning::ssr_planner

@@ -8,9 +8,15 @@
 // The buffer's sliding window decides which detection represents a cell; the planner's semantic
 // map keeps, per buffer cell, the most confident detection ever accepted (the cloud must not forget
 // a sink because the robot looked away for ten seconds).
+//
+// Relevance comes from Reasoner::relevance_now(), which never waits on an LLM in async mode: a
+// label whose LLM answer is still in flight gets the knowledge base's score, is remembered as
+// pending and asked again every cycle (a cache lookup) until the answer is there; the cloud is
+// rebuilt in the cycle the answer changes a score. With the kb backend nothing is ever pending.
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -31,6 +37,8 @@ struct SemanticLayerStats {
   std::int64_t labels_scored = 0;    ///< labels sent to the reasoner
   std::int64_t cache_hits = 0;       ///< detections whose label was already scored this episode
   std::int64_t meaningless = 0;      ///< labels the reasoner marked meaningless
+  std::int64_t provisional = 0;      ///< labels first scored by the kb while their LLM answer was pending
+  std::int64_t llm_answers_used = 0; ///< pending labels whose LLM answer arrived during the episode
 };
 
 class SemanticLayer {
@@ -50,6 +58,10 @@ class SemanticLayer {
   const SemanticIndex& instances() const { return instances_; }
   const mapping::SemanticCloud& cloud() const { return cloud_; }
   const SemanticLayerStats& stats() const { return stats_; }
+  /// Labels still scored by the kb because their LLM answer has not arrived.
+  const std::set<std::string>& pending() const { return pending_; }
+  /// The relevance this episode uses for `label` (nullopt: meaningless or never seen).
+  std::optional<double> relevance(const std::string& label) const;
   bool enabled() const { return enabled_; }
 
  private:
@@ -64,6 +76,7 @@ class SemanticLayer {
   mapping::SemanticBuffer buffer_;
   std::string target_;
   mapping::RelevanceMap relevance_;
+  std::set<std::string> pending_;  ///< ordered: the re-ask order is deterministic
   std::map<CellKey, mapping::BufferedDetection> memory_;  ///< ordered: deterministic cloud order
   mapping::SemanticCloud cloud_;
   SemanticIndex index_;

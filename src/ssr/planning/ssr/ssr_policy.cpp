@@ -149,6 +149,10 @@ Command SsrPolicy::step(const Observation& obs) {
   stats_.counters["reasoning_calls"] = sem.reasoning_calls;
   stats_.counters["labels_scored"] = sem.labels_scored;
   stats_.counters["cache_hits"] = sem.cache_hits;
+  if (sem.provisional > 0) {  // only an async LLM run has these; kb results stay as they were
+    stats_.counters["llm_provisional_labels"] = sem.provisional;
+    stats_.counters["llm_answers_used"] = sem.llm_answers_used;
+  }
 
   t = SteadyClock::now();
   const auto event = coverage_.update(subregions_, obs.pose);
