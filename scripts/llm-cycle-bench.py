@@ -43,7 +43,10 @@ class SlowLlm(http.server.BaseHTTPRequestHandler):
         self.send_header("Content-Type", "application/json")
         self.send_header("Content-Length", str(len(reply)))
         self.end_headers()
-        self.wfile.write(reply)
+        try:
+            self.wfile.write(reply)
+        except (BrokenPipeError, ConnectionResetError):
+            pass  # the client gave up (its deadline, or the reasoner shutting down)
 
     def log_message(self, *args):
         pass
@@ -62,6 +65,7 @@ def main():
     ap.add_argument("--delay", type=float, default=2.0, help="seconds the server takes per relevance request")
     ap.add_argument("--max-steps", type=int, default=200)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--keep", help="also copy each mode's episodes.jsonl to KEEP.<mode>.jsonl")
     args = ap.parse_args()
     if args.episodes < 1 or args.delay < 0 or args.max_steps < 1:
         sys.exit("error: arguments: --episodes and --max-steps must be >= 1, --delay >= 0")
@@ -85,6 +89,9 @@ def main():
                  "--backend", "openai", "--llm-url", url, "--llm-mode", mode])
             wall = time.monotonic() - start
             rows = [json.loads(l) for l in open(os.path.join(out, "episodes.jsonl"))]
+            if args.keep:
+                with open("%s.%s.jsonl" % (args.keep, mode), "w") as f:
+                    f.writelines(json.dumps(r) + "\n" for r in rows)
             n = len(rows)
             p95 = sum(r["planning_ms"]["p95"] for r in rows) / n
             worst = max(r["planning_ms"]["max"] for r in rows)

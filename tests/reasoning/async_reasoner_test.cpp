@@ -71,6 +71,7 @@ TEST(AsyncReasoner, PendingWithTheKbScoreWhileTheServerIsSlowThenTheCachedLlmAns
   const double kb_score = *make_reasoner({})->relevance("bed", {"pillow"})[0].score;
   auto r = make_reasoner(async_options(server.base_url()));
   ASSERT_TRUE(caching(r)->answers_asynchronously());
+  const double waited_before = llm_wait_ms_on_this_thread();
   for (int cycle = 0; cycle < 5; ++cycle) {  // five planning cycles while the server holds the request
     const auto now = r->relevance_now("bed", {"pillow", "wall"});
     ASSERT_EQ(now.size(), 2u);
@@ -82,7 +83,7 @@ TEST(AsyncReasoner, PendingWithTheKbScoreWhileTheServerIsSlowThenTheCachedLlmAns
   EXPECT_EQ(caching(r)->requests_in_flight(), 1u);
   EXPECT_EQ(r->stats().async_requests, 1);  // one request for five cycles of asking
   EXPECT_EQ(r->stats().pending_answers, 5);
-  EXPECT_EQ(llm_wait_ms_on_this_thread(), 0.0);  // this thread never waited on the server
+  EXPECT_EQ(llm_wait_ms_on_this_thread(), waited_before);  // this thread never waited on the server
   gate.open = true;
   const Relevance answered = until_answered(*r, "bed", "pillow");
   EXPECT_DOUBLE_EQ(*answered.score, 0.95);

@@ -106,14 +106,13 @@ Goal CachingReasoner::parse(std::string_view instruction) {
   }
   count(&ReasoningStats::cache_misses);
   // Parsing precedes the first cycle (the goal is its input), so it is waited on in both modes.
-  const auto t0 = std::chrono::steady_clock::now();
-  struct AddWait {  // also when parse() throws
-    bool slow;
-    std::chrono::steady_clock::time_point t0;
-    ~AddWait() {
-      if (slow) t_llm_wait_ms += ms_since(t0);
+  struct CountWait {  // on return and when parse() throws
+    bool slow_backend;
+    std::chrono::steady_clock::time_point start;
+    ~CountWait() {
+      if (slow_backend) t_llm_wait_ms += ms_since(start);
     }
-  } add_wait{backend_.instant_scorer != nullptr, t0};
+  } count_wait{backend_.instant_scorer != nullptr, std::chrono::steady_clock::now()};
   Goal goal = backend_.parser->parse(instruction);  // throws on no known object: nothing cached
   parse_cache_.put(key, goal.category);
   persist(key, {{"category", goal.category}});
