@@ -12,6 +12,7 @@
 
 #include "ssr/eval/result.hpp"
 #include "ssr/eval/runner.hpp"
+#include "ssr/eval/summary.hpp"
 #include "ssr/reasoning/caching_reasoner.hpp"
 #include "ssr/reasoning/kb_parser.hpp"
 #include "ssr/reasoning/kb_scorer.hpp"
@@ -149,6 +150,22 @@ TEST(LlmWait, ResultLinesCarryTheWaitAndOldLinesReadAsNoWait) {
   EXPECT_EQ(result_from_json_line(j.dump(), "old").metrics.llm_wait_ms.max, 0.0);
   j["llm_wait_ms"] = {{"mean", -1.0}, {"p95", 0.0}, {"max", 0.0}};
   EXPECT_THROW(result_from_json_line(j.dump(), "bad"), Error);
+}
+
+TEST(LlmWait, SummaryTableShowsTheWaitColumnOnlyWhenACycleWaited) {
+  EpisodeResult r;
+  r.planner = "ssr";
+  r.episode_id = "e";
+  r.metrics.steps = 1;
+  std::vector<EpisodeResult> results{r};
+  EXPECT_EQ(summary_to_markdown(summarize(results)).find("LLM wait"), std::string::npos);  // kb: as before
+  results[0].metrics.llm_wait_ms = {1.0, 2.0, 3.0};
+  const auto s = summarize(results);
+  EXPECT_DOUBLE_EQ(s[0].llm_wait_ms_p95, 2.0);
+  EXPECT_DOUBLE_EQ(s[0].llm_wait_ms_max, 3.0);
+  const std::string md = summary_to_markdown(s);
+  EXPECT_NE(md.find("| Plan ms (p95) | LLM wait ms (p95) |"), std::string::npos) << md;
+  EXPECT_NE(md.find(" | 2.00 |\n"), std::string::npos) << md;
 }
 
 }  // namespace
