@@ -5,9 +5,19 @@
 # go to build/fuzz/corpus/<target>, never into the repository. A crash, leak, timeout or
 # out-of-memory fails the run and leaves its input in build/fuzz/artifacts/; turn each one into a
 # regression test. Prints the executions per target and in total.
+# Usage: run-fuzz.sh [SECONDS [TARGET...]]   (targets default to all: scene episode config ...)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
+shift $(($# > 0 ? 1 : 0))
+all_targets="scene episode config llm_answer cache mp3d"
+targets=${*:-$all_targets}
+for target in $targets; do
+  case " $all_targets " in
+    *" $target "*) ;;
+    *) echo "error: run-fuzz.sh: $target: unknown target (known: $all_targets)" >&2; exit 2 ;;
+  esac
+done
 bin=build/fuzz/tests/fuzz
 work=build/fuzz/corpus
 artifacts=build/fuzz/artifacts
@@ -23,7 +33,7 @@ extra_seeds() {
 
 total=0
 status=0
-for target in scene episode config llm_answer cache mp3d; do
+for target in $targets; do
   mkdir -p "$work/$target"
   log="$work/$target.log"
   # -timeout: one input taking longer than 10 s is a bug (unbounded cost), as is 2 GB of memory.

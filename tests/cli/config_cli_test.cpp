@@ -57,7 +57,7 @@ TEST(ConfigCli, OneSectionQuotesTheCodesDefaultsAndRanges) {
 
   const auto episode = run_cli("config --section episode");
   EXPECT_TRUE(has(config_row(episode.output, "max_steps"), " 500 ")) << episode.output;
-  EXPECT_TRUE(has(config_row(episode.output, "max_steps"), ">= 1")) << episode.output;
+  EXPECT_TRUE(has(config_row(episode.output, "max_steps"), "in [1, 100000]")) << episode.output;
   // The detector's defaults are configs/detector.yaml's, as a run reads them.
   const auto detector = run_cli("config --section detector");
   EXPECT_TRUE(has(config_row(detector.output, "max_recall"), " 0.9 ")) << detector.output;

@@ -53,6 +53,30 @@ TEST(ErrorContract, SetKeysAreCheckedAgainstEverySection) {
   expect_exit2(kRun + "--set oracle.x=1", "the oracle has no options");
 }
 
+// Values that used to be accepted and then hung the run or died of std::bad_alloc (exit 3): each
+// key that scales work or memory has a bound, checked before anything runs.
+TEST(ErrorContract, SetValuesThatScaleWorkAreBounded) {
+  const std::string run = kRun + "--max-steps 1 ";
+  expect_exit2(run + "--set ssr.coverage_rays=1000000000", "coverage_rays must be in [4, 3600], got 1000000000");
+  expect_exit2(run + "--set ssr.viewpoint_samples=100000000", "viewpoint_samples must be in [1, 10000]");
+  expect_exit2(run + "--set ssr.global_samples_per_region=1000000", "global_samples_per_region must be in [0, 100]");
+  expect_exit2(run + "--set ssr.sensor_range=1e9", "sensor_range must be in (0, 50]");
+  expect_exit2(run + "--set tare.r_xy=1e9", "r_xy must be in (0, 20]");
+  expect_exit2(run + "--set ssr.semantic_radius=1e9", "semantic_radius must be in (0, 20]");
+  expect_exit2(run + "--set ssr.subregion_size=0.0001", "subregion_size must be >= 1 m");
+  expect_exit2(run + "--set ssr.tsp_time_budget_ms=1e9", "tsp_time_budget_ms must be in [0, 1000]");
+  expect_exit2(run + "--set frontier.occupancy.resolution=0.0001", "occupancy.resolution must be in [0.02, 1] m");
+  expect_exit2(run + "--set frontier.sweep_range=1e9", "sweep_range must be in (0, 50] m");
+  expect_exit2(run + "--set value_map.camera_rays=100000000", "camera_rays must be in [1, 3600]");
+  expect_exit2(run + "--set lidar.channels=4096", "at most 1048576 rays per scan, got 1474560");
+  expect_exit2(run + "--set camera.width=8192 --set camera.height=8192", "at most 1228800 pixels (1280 x 960)");
+  expect_exit2(kRun + "--max-steps 1000000000", "episode.max_steps must be in [1, 100000], got 1000000000");
+  // The limits leave room: 10 times the default ray count and a 2 cm map still run.
+  const std::string ssr_run = "run --scene " + kScene + " --instruction 'find the tv' --planner ssr --max-steps 1 ";
+  const CliRun within = run_cli(ssr_run + "--set ssr.coverage_rays=1200 --set ssr.occupancy.resolution=0.02");
+  EXPECT_EQ(within.exit_code, 0) << within.output;
+}
+
 TEST(ErrorContract, InvalidUtf8IsRefusedAtTheBoundary) {
   // The raw byte 0xFF, passed through the shell unchanged inside single quotes.
   expect_exit2("run --scene " + kScene + " --instruction 'find the \xff tv' --planner random",

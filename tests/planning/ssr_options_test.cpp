@@ -163,7 +163,7 @@ TEST(SsrOptions, BadValuesGiveClearMessages) {
   EXPECT_EQ(load_error("lambda1: -1"), "ssr.yaml: lambda1 must be >= 0, got -1");
   EXPECT_EQ(load_error("lambda1: 0\nlambda2: 0"), "ssr.yaml: lambda1 + lambda2 must be > 0, got both 0");
   EXPECT_EQ(load_error("coverage_cells: 0"), "ssr.yaml: coverage_cells must be >= 1, got 0");
-  EXPECT_EQ(load_error("r_xy: 0"), "ssr.yaml: r_xy must be > 0, got 0");
+  EXPECT_EQ(load_error("r_xy: 0"), "ssr.yaml: r_xy must be in (0, 20], got 0");
   EXPECT_EQ(load_error("semantic_alpha: 2"), "ssr.yaml: semantic_alpha must be in [0, 1], got 2");
   EXPECT_EQ(load_error("activation_persistence_cycles: 0"),
             "ssr.yaml: activation_persistence_cycles must be >= 1, got 0");
@@ -176,8 +176,31 @@ TEST(SsrOptions, BadValuesGiveClearMessages) {
             "ssr.yaml: dynamic_lambda: unknown key (did you mean dynamic_lambdas?)");
   EXPECT_NE(load_error("viewpoint_samples: many").find("viewpoint_samples: cannot be read as an integer"),
             std::string::npos);
-  EXPECT_NE(load_error("occupancy: {resolution: 5}").find("occupancy.resolution must be in (0, 1]"),
+  EXPECT_NE(load_error("occupancy: {resolution: 5}").find("occupancy.resolution must be in [0.02, 1]"),
             std::string::npos);
+}
+
+// The keys that scale a cycle's work have upper bounds (lower for the sub-region size); the limits
+// themselves are accepted.
+TEST(SsrOptions, KeysThatScaleWorkAreBounded) {
+  EXPECT_EQ(load_error("coverage_rays: 3601"), "ssr.yaml: coverage_rays must be in [4, 3600], got 3601");
+  EXPECT_EQ(load_error("viewpoint_samples: 10001"), "ssr.yaml: viewpoint_samples must be in [1, 10000], got 10001");
+  EXPECT_EQ(load_error("global_samples_per_region: 101"),
+            "ssr.yaml: global_samples_per_region must be in [0, 100], got 101");
+  EXPECT_EQ(load_error("sensor_range: 50.5"), "ssr.yaml: sensor_range must be in (0, 50], got 50.5");
+  EXPECT_EQ(load_error("semantic_radius: 21"), "ssr.yaml: semantic_radius must be in (0, 20], got 21");
+  EXPECT_EQ(load_error("r_xy: 1e9"), "ssr.yaml: r_xy must be in (0, 20], got 1e+09");
+  EXPECT_EQ(load_error("subregion_size: 0.5"), "ssr.yaml: subregion_size must be >= 1 m, got 0.5");
+  EXPECT_EQ(load_error("tsp_time_budget_ms: 1001"), "ssr.yaml: tsp_time_budget_ms must be in [0, 1000], got 1001");
+  EXPECT_NE(load_error("occupancy: {resolution: 0.019}").find("occupancy.resolution must be in [0.02, 1]"),
+            std::string::npos);
+  YAML::Node node = embedded_config_yaml("ssr.yaml");
+  for (const char* kv : {"coverage_rays=3600", "viewpoint_samples=10000", "global_samples_per_region=100",
+                         "sensor_range=50", "semantic_radius=20", "r_xy=20", "subregion_size=1",
+                         "tsp_time_budget_ms=1000", "occupancy.resolution=0.02"}) {
+    apply_override(node, kv);
+  }
+  EXPECT_NO_THROW(SsrOptions::from_yaml(node, "ssr.yaml"));
 }
 
 TEST(SsrOptions, WithoutSemanticsIsTheTareAblation) {

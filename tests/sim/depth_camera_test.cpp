@@ -177,5 +177,21 @@ TEST(DepthCamera, OptionsValidationAndYaml) {
       Error);
 }
 
+// Each side may reach 8192, but not both: a frame is bounded by its pixel count (67 M pixels per
+// step took GBs and minutes before), and 1280 x 960 itself is accepted.
+TEST(DepthCamera, PixelsPerFrameAreBounded) {
+  DepthCameraOptions o;
+  o.width = 1280;
+  o.height = 960;
+  EXPECT_TRUE(o.is_valid(nullptr));
+  o.height = 961;
+  std::string error;
+  EXPECT_FALSE(o.is_valid(&error));
+  EXPECT_EQ(error, "width x height: at most 1228800 pixels (1280 x 960), got 1230080");
+  o.width = 8192;
+  o.height = 1;
+  EXPECT_TRUE(o.is_valid(nullptr));
+}
+
 }  // namespace
 }  // namespace ssr::sim

@@ -272,5 +272,21 @@ TEST(Lidar, OptionsValidationAndYaml) {
   }
 }
 
+// Channels and resolution are bounded together: 4096 x 36000 rays per scan allocated 3.5 GB of
+// directions (std::bad_alloc, exit 3) before a single step.
+TEST(Lidar, RaysPerScanAreBounded) {
+  LidarOptions o;
+  o.channels = 4096;
+  o.horizontal_resolution_deg = 1.40625;  // 256 columns: exactly 2^20 rays
+  EXPECT_TRUE(o.is_valid(nullptr));
+  o.horizontal_resolution_deg = 1.0;
+  std::string error;
+  EXPECT_FALSE(o.is_valid(&error));
+  EXPECT_EQ(error, "channels x 360 / horizontal_resolution_deg: at most 1048576 rays per scan, got 1474560");
+  o.channels = 32;
+  o.horizontal_resolution_deg = 0.01;
+  EXPECT_FALSE(o.is_valid(nullptr));
+}
+
 }  // namespace
 }  // namespace ssr::sim

@@ -81,7 +81,7 @@ std::string probe_range(const std::string& section, const ConfigKey& key,
       const std::string range = quoted_range(message, full);
       if (!range.empty() && std::find(found.begin(), found.end(), range) == found.end()) found.push_back(range);
     } catch (const std::exception&) {
-      // Accepted, then too big to build (ssr.coverage_rays=1e9 is std::bad_alloc): no range to quote.
+      // Accepted, then refused while building (a limit a reader does not check): no range to quote.
     }
   }
   if (found.empty()) return "-";

@@ -6,9 +6,15 @@
 
 namespace ssr::eval {
 
+namespace {
+// Every step is a sensor frame and a planning cycle and adds a trajectory entry: 100 000 steps
+// (200 times Habitat's 500) is already minutes of CPU for one episode (docs/hardening.md).
+constexpr int kMaxSteps = 100000;
+}  // namespace
+
 bool RunOptions::is_valid(std::string* error) const {
-  if (max_steps < 1) {
-    if (error) *error = "episode.max_steps must be >= 1, got " + std::to_string(max_steps);
+  if (max_steps < 1 || max_steps > kMaxSteps) {
+    if (error) *error = "episode.max_steps must be in [1, 100000], got " + std::to_string(max_steps);
     return false;
   }
   if (!(step_period_s > 0)) {

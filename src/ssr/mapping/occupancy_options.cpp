@@ -13,6 +13,9 @@ namespace {
 constexpr double kMaxInflationCells = 100.0;
 /// Evidence is stored in a signed byte.
 constexpr int kMaxEvidenceMagnitude = 127;
+/// Cells grow with 1 / resolution^2 and every ray's cell walk with 1 / resolution: below 2 cm a
+/// cycle costs over 25 times the default 10 cm (docs/hardening.md).
+constexpr double kMinResolution = 0.02;
 }  // namespace
 
 bool OccupancyOptions::is_valid(std::string* error) const {
@@ -20,8 +23,8 @@ bool OccupancyOptions::is_valid(std::string* error) const {
     if (error) *error = message;
     return false;
   };
-  if (!(resolution > 0.0 && resolution <= 1.0))
-    return bad("resolution must be in (0, 1] m, got " + std::to_string(resolution));
+  if (!(resolution >= kMinResolution && resolution <= 1.0))
+    return bad("resolution must be in [0.02, 1] m, got " + std::to_string(resolution));
   if (!std::isfinite(floor_z)) return bad("floor_z must be finite");
   if (!(obstacle_min_z >= 0.0 && obstacle_max_z > obstacle_min_z &&
         std::isfinite(obstacle_max_z))) {

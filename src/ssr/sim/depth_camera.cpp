@@ -13,6 +13,9 @@ constexpr double kDegToRad = M_PI / 180.0;
 // A pinhole camera needs a field of view strictly inside (0, 180) degrees.
 constexpr double kMaxFovDeg = 179.0;
 constexpr int kMaxPixelsPerSide = 8192;
+// Pixels per frame: each is a ray cast, a depth value and a world point every step (1920 x 1080
+// took 0.7 s and 380 MB per step). 4 times Habitat's 640 x 480.
+constexpr long long kMaxPixels = 1280LL * 960LL;
 constexpr double kMaxAbsPitchDeg = 90.0;
 
 Vec3 rotate_yaw(const Vec3& v, double c, double s) {
@@ -37,6 +40,10 @@ bool DepthCameraOptions::is_valid(std::string* error) const {
     return bad("width: must be in [1, 8192], got " + std::to_string(width));
   if (!(height >= 1 && height <= kMaxPixelsPerSide))
     return bad("height: must be in [1, 8192], got " + std::to_string(height));
+  if (static_cast<long long>(width) * height > kMaxPixels) {
+    return bad("width x height: at most 1228800 pixels (1280 x 960), got " +
+               std::to_string(static_cast<long long>(width) * height));
+  }
   if (!(horizontal_fov_deg > 0.0 && horizontal_fov_deg <= kMaxFovDeg)) {
     return bad("horizontal_fov_deg: must be in (0, 179], got " +
                std::to_string(horizontal_fov_deg));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ssr/sim/lidar.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -17,6 +18,9 @@ constexpr double kMaxAbsElevationDeg = 90.0;
 // A pattern finer than this or with more rows than kMaxChannels is a config mistake, not a sensor.
 constexpr double kMinResolutionDeg = 0.01;
 constexpr int kMaxChannels = 4096;
+// Rays per scan (channels x columns): each costs a ray cast and 24 bytes of direction, and its
+// point is fused into the planner's map every step. 2^20 is 90 times the default 32 x 360.
+constexpr double kMaxRaysPerScan = 1 << 20;
 // Fractional part of the golden ratio: offsets k * this (mod 1) spread evenly over [0, 1).
 constexpr double kGoldenFraction = 0.61803398874989485;
 
@@ -44,6 +48,11 @@ bool LidarOptions::is_valid(std::string* error) const {
         horizontal_resolution_deg <= kFullTurnDeg)) {
     return bad("horizontal_resolution_deg: must be in [0.01, 360], got " +
                std::to_string(horizontal_resolution_deg));
+  }
+  const double rays = channels * std::max(1.0, std::round(kFullTurnDeg / horizontal_resolution_deg));
+  if (rays > kMaxRaysPerScan) {
+    return bad("channels x 360 / horizontal_resolution_deg: at most 1048576 rays per scan, got " +
+               std::to_string(static_cast<long long>(rays)));
   }
   if (!(min_range >= 0.0)) return bad("min_range: must be >= 0, got " + std::to_string(min_range));
   if (!(max_range > min_range && std::isfinite(max_range))) {

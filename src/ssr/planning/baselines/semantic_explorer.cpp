@@ -36,7 +36,8 @@ bool SemanticExplorerOptions::is_valid(std::string* error) const {
   if (!(target_reached > 0)) return fail("target_reached must be > 0");
   if (!(target_tolerance >= 0)) return fail("target_tolerance must be >= 0");
   if (!(verify_distance >= 0)) return fail("verify_distance must be >= 0");
-  if (!(sweep_range > 0)) return fail("sweep_range must be > 0");
+  // The sweep's rays walk sweep_range / resolution cells each (docs/hardening.md).
+  if (!(sweep_range > 0 && sweep_range <= 50)) return fail("sweep_range must be in (0, 50] m");
   if (!(sweep_fov_deg > 0 && sweep_fov_deg <= 360)) return fail("sweep_fov_deg must be in (0, 360]");
   if (sweep_min_cells < 1) return fail("sweep_min_cells must be >= 1");
   if (look_around_turns < 0) return fail("look_around_turns must be >= 0");

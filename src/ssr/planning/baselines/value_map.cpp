@@ -18,7 +18,8 @@ bool ValueMapParams::is_valid(std::string* error) const {
   if (!(camera_fov_deg > 0 && camera_fov_deg < 180))
     return fail("camera_fov_deg must be in (0, 180)");
   if (!(camera_range > 0)) return fail("camera_range must be > 0");
-  if (camera_rays < 1) return fail("camera_rays must be >= 1");
+  // Each ray walks camera_range / resolution cells every cycle (docs/hardening.md).
+  if (camera_rays < 1 || camera_rays > 3600) return fail("camera_rays must be in [1, 3600]");
   if (!(baseline_value >= 0 && baseline_value <= 1))
     return fail("baseline_value must be in [0, 1]");
   if (!(detection_spread > 0)) return fail("detection_spread must be > 0");

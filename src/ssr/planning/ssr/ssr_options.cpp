@@ -38,7 +38,28 @@ struct Checker {
   void at_least(const char* key, int v, int lo) {
     if (v < lo) fail(std::string(key) + " must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
   }
+  void int_in_range(const char* key, int v, int lo, int hi) {
+    if (v < lo || v > hi) {
+      fail(std::string(key) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+           std::to_string(v));
+    }
+  }
+  void positive_at_most(const char* key, double v, double hi) {
+    if (!(v > 0.0 && v <= hi)) fail(std::string(key) + " must be in (0, " + text(hi) + "], got " + text(v));
+  }
 };
+
+// Upper bounds on the keys that scale a planning cycle's work (docs/hardening.md, "Option ranges").
+// Each viewpoint casts coverage_rays rays of sensor_range / resolution cells; a semantic query
+// visits (2 r / 1 m)^2 buckets of the semantic index; a sub-region below 1 m makes regions (and
+// their coverage bitmaps) grow with the inverse square of its size.
+constexpr int kMaxCoverageRays = 3600;          // 0.1 degree apart
+constexpr int kMaxViewpointSamples = 10000;     // x coverage_rays rays per cycle
+constexpr int kMaxGlobalSamplesPerRegion = 100;
+constexpr double kMaxSensorRange = 50.0;        // m: beyond the 40 m lidar
+constexpr double kMaxQueryRadius = 20.0;        // m: r_xy and semantic_radius
+constexpr double kMinSubregionSize = 1.0;       // m
+constexpr double kMaxTspTimeBudgetMs = 1000.0;  // one cycle's tour improvement
 
 }  // namespace
 
@@ -48,24 +69,24 @@ bool SsrOptions::is_valid(std::string* error) const {
   Checker c{error};
   c.positive("replan_period_s", replan_period_s);
   c.positive("local_horizon_size", local_horizon_size);
-  c.at_least("viewpoint_samples", viewpoint_samples, 1);
+  c.int_in_range("viewpoint_samples", viewpoint_samples, 1, kMaxViewpointSamples);
   c.non_negative("lambda1", lambda1);
   c.non_negative("lambda2", lambda2);
   if (c.ok && lambda1 + lambda2 <= 0.0) c.fail("lambda1 + lambda2 must be > 0, got both 0");
-  c.positive("sensor_range", sensor_range);
-  c.at_least("coverage_rays", coverage_rays, 4);
+  c.positive_at_most("sensor_range", sensor_range, kMaxSensorRange);
+  c.int_in_range("coverage_rays", coverage_rays, 4, kMaxCoverageRays);
   c.non_negative("unknown_depth", unknown_depth);
   if (c.ok && camera_coverage != "off" && camera_coverage != "surfaces" && camera_coverage != "cells") {
     c.fail("camera_coverage must be off, surfaces or cells, got '" + camera_coverage + "'");
   }
   c.at_least("min_coverage_cells", min_coverage_cells, 1);
-  c.positive("semantic_radius", semantic_radius);
+  c.positive_at_most("semantic_radius", semantic_radius, kMaxQueryRadius);
   c.in_range("effective_relevance", effective_relevance, 0.0, 1.0);
   c.positive("semantic_saturation", semantic_saturation);
   c.non_negative("screening_threshold", screening_threshold);
   c.non_negative("min_marginal_score", min_marginal_score);
   c.at_least("max_final_viewpoints", max_final_viewpoints, 1);
-  c.non_negative("tsp_time_budget_ms", tsp_time_budget_ms);
+  c.in_range("tsp_time_budget_ms", tsp_time_budget_ms, 0.0, kMaxTspTimeBudgetMs);
   c.at_least("tsp_max_iterations", tsp_max_iterations, 0);
   c.at_least("look_around_turns", look_around_turns, 0);
   c.positive("waypoint_spacing", waypoint_spacing);
@@ -73,14 +94,16 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.positive("waypoint_reached", waypoint_reached);
   c.positive("search_distance", search_distance);
   c.at_least("stuck_cycles", stuck_cycles, 2);
-  c.positive("subregion_size", subregion_size);
-  c.positive("r_xy", r_xy);
+  if (c.ok && !(subregion_size >= kMinSubregionSize)) {
+    c.fail("subregion_size must be >= " + text(kMinSubregionSize) + " m, got " + text(subregion_size));
+  }
+  c.positive_at_most("r_xy", r_xy, kMaxQueryRadius);
   c.in_range("phase_one_threshold", phase_one_threshold, 0.0, 1.0);
   c.non_negative("activation_threshold", activation_threshold);
   c.non_negative("region_semantic_weight", region_semantic_weight);
   c.non_negative("region_switch_margin", region_switch_margin);
   c.non_negative("region_distance_scale", region_distance_scale);
-  c.at_least("global_samples_per_region", global_samples_per_region, 0);
+  c.int_in_range("global_samples_per_region", global_samples_per_region, 0, kMaxGlobalSamplesPerRegion);
   c.at_least("global_regions_per_cycle", global_regions_per_cycle, 0);
   c.positive("lambda_semantic_saturation", lambda_semantic_saturation);
   c.in_range("semantic_activation_threshold", semantic_activation_threshold, 0.0, 1.0);
