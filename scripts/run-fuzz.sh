@@ -6,6 +6,7 @@
 # out-of-memory fails the run and leaves its input in build/fuzz/artifacts/; turn each one into a
 # regression test. Prints the executions per target and in total.
 # Usage: run-fuzz.sh [SECONDS [TARGET...]]   (targets default to all: scene episode config ...)
+# FUZZ_BIN overrides the folder of the fuzz_* binaries. Exit status 1 when any target failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -18,7 +19,10 @@ for target in $targets; do
     *) echo "error: run-fuzz.sh: $target: unknown target (known: $all_targets)" >&2; exit 2 ;;
   esac
 done
-bin=build/fuzz/tests/fuzz
+bin=${FUZZ_BIN:-build/fuzz/tests/fuzz}
+# Allocation stacks off: collecting one per malloc was 25 % of a run's time (perf); a crash input
+# replayed by hand still gets the full report.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-malloc_context_size=0}
 work=build/fuzz/corpus
 artifacts=build/fuzz/artifacts
 mkdir -p "$work" "$artifacts"
