@@ -5,25 +5,27 @@
 # killed with SIGKILL and resumed three times. Passes when every (episode, planner) result is in
 # the output exactly once, every resume and the last run exit 0, and the eval's RSS stays flat.
 #
-# Usage: scripts/soak.sh [WORKDIR]   (default build/soak; removed and recreated)
-# Environment: SSRZSON (binary, default build/release/ssrzson), SOAK_HOUSES (houses per size,
-# default 50), SOAK_PER_SCENE (episodes per house, default 20: 2 x 50 x 20 = 2000 episodes),
+# Usage: scripts/soak.sh [WORKDIR]   (default build/soak; its houses and episodes are generated
+# once and kept, everything else is removed first)
+# Environment: SSRZSON (binary, default build/release/ssrzson), SOAK_EPISODES (default 2000, the
+# first of 2 x SOAK_HOUSES (50) x SOAK_PER_SCENE (21) generated: a house may yield fewer starts),
 # SOAK_PLANNERS (default semantic_frontier: it parses every instruction and asks for relevance),
-# SOAK_MAX_STEPS (200), SOAK_JOBS (2), SOAK_KILLS_AT (result counts at which to kill -9,
+# SOAK_MAX_STEPS (150), SOAK_JOBS (2), SOAK_KILLS_AT (result counts at which to kill -9,
 # default "100 250 400": the last run then covers most of the episodes, for the RSS trend).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=$(realpath "${SSRZSON:-build/release/ssrzson}")
 work=${1:-build/soak}
+wanted=${SOAK_EPISODES:-2000}
 houses=${SOAK_HOUSES:-50}
-per_scene=${SOAK_PER_SCENE:-20}
+per_scene=${SOAK_PER_SCENE:-21}
 planners=${SOAK_PLANNERS:-semantic_frontier}
-max_steps=${SOAK_MAX_STEPS:-200}
+max_steps=${SOAK_MAX_STEPS:-150}
 jobs=${SOAK_JOBS:-2}
 kills_at=${SOAK_KILLS_AT:-100 250 400}
-rm -rf "$work"
 mkdir -p "$work"
 work=$(realpath "$work")
+rm -rf "$work/out" "$work/port" "$work/server_stats.json" "$work"/eval_*.log "$work/rss.tsv"
 out=$work/out
 results=$out/episodes.jsonl
 rss_log=$work/rss.tsv
@@ -36,14 +38,22 @@ cleanup() {
 }
 trap cleanup EXIT
 
-echo "== soak: generating ${houses} small and ${houses} medium houses, ${per_scene} episodes each"
 for size in small medium; do
+  [ -s "$work/$size.jsonl" ] && continue
+  echo "== soak: generating ${houses} $size houses, ${per_scene} episodes each"
   seed=$([ "$size" = small ] && echo 7000 || echo 8000)
   "$bin" episodes --generate "$houses" --size "$size" --seed "$seed" --scenes "$work/houses_$size" \
-    --per-scene "$per_scene" --out "$work/$size.jsonl" >"$work/episodes_$size.log" 2>&1
+    --per-scene "$per_scene" --out "$work/$size.jsonl.tmp" >"$work/episodes_$size.log" 2>&1
+  mv "$work/$size.jsonl.tmp" "$work/$size.jsonl"
 done
-cat "$work/small.jsonl" "$work/medium.jsonl" >"$work/episodes.jsonl"
+# Alternating small and medium houses, so every part of the run has both sizes (sed, not head:
+# head would close the pipe early and pipefail would end the script).
+paste -d '\n' "$work/small.jsonl" "$work/medium.jsonl" | grep -v '^$' | sed -n "1,${wanted}p" >"$work/episodes.jsonl"
 episodes=$(wc -l <"$work/episodes.jsonl")
+if [ "$episodes" -lt "$wanted" ]; then
+  echo "error: soak.sh: generated only $episodes of $wanted episodes (raise SOAK_PER_SCENE)" >&2
+  exit 2
+fi
 n_planners=$(tr ',' '\n' <<<"$planners" | wc -l)
 expected=$((episodes * n_planners))
 echo "== soak: $episodes episodes x $n_planners planner(s) = $expected results expected"
