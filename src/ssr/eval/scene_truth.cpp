@@ -125,10 +125,20 @@ std::shared_ptr<const SceneTruth> SceneCache::get(const std::filesystem::path& p
   const bool mesh = sim::is_mesh_scene_file(path);
   if (mesh && floor_z) key.append("@").append(std::to_string(*floor_z));
   std::lock_guard lock(mutex_);
-  if (auto it = scenes_.find(key); it != scenes_.end()) return it->second;
+  if (auto it = scenes_.find(key); it != scenes_.end()) {
+    it->second.last_use = ++uses_;
+    return it->second.truth;
+  }
   auto truth = std::make_shared<const SceneTruth>(
       mesh ? sim::load_mesh_scene(path, sim::MeshSceneOptions{floor_z}) : sim::load_scene(path), options_);
-  scenes_.emplace(key, truth);
+  if (scenes_.size() >= capacity_) {
+    auto oldest = scenes_.begin();
+    for (auto it = scenes_.begin(); it != scenes_.end(); ++it) {
+      if (it->second.last_use < oldest->second.last_use) oldest = it;
+    }
+    scenes_.erase(oldest);
+  }
+  scenes_.emplace(key, Entry{truth, ++uses_});
   return truth;
 }
 

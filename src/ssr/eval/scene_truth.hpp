@@ -4,6 +4,7 @@
 // the ground-truth navigable grid, the ray caster for the sensors, and the geodesic field to the
 // goal view cells of each category (built on first use). Immutable after construction apart from
 // that lazy cache, which is thread-safe, so one SceneTruth serves many episodes at once.
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -87,18 +88,29 @@ const std::vector<CellIndex>& episode_goal_view_cells(const SceneTruth& truth, c
 /// Geodesic field to episode_goal_view_cells.
 std::shared_ptr<const sim::GeodesicField> episode_goal_field(const SceneTruth& truth, const Episode& episode);
 
-/// Loads scenes by path once and shares them (thread-safe). Used by eval across episodes.
+/// Loads scenes by path and shares them (thread-safe). Used by eval across episodes. Keeps the
+/// `capacity` most recently used scenes: an eval over many houses held every one it had loaded
+/// (about 4.5 MB per generated house: 430 MB after 2000 episodes over 100 houses, the soak test in
+/// docs/hardening.md). A scene still in use by an episode stays alive through its shared_ptr.
 class SceneCache {
  public:
-  explicit SceneCache(TruthOptions options = {}) : options_(options) {}
+  static constexpr std::size_t kDefaultCapacity = 8;
+  explicit SceneCache(TruthOptions options = {}, std::size_t capacity = kDefaultCapacity)
+      : options_(options), capacity_(capacity < 1 ? 1 : capacity) {}
   /// `floor_z` (scanned scenes only): the floor to slice at, file frame; none = the largest.
   std::shared_ptr<const SceneTruth> get(const std::filesystem::path& path,
                                         std::optional<double> floor_z = std::nullopt);
 
  private:
+  struct Entry {
+    std::shared_ptr<const SceneTruth> truth;
+    std::uint64_t last_use = 0;
+  };
   TruthOptions options_;
+  std::size_t capacity_;
   std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const SceneTruth>> scenes_;
+  std::uint64_t uses_ = 0;
+  std::map<std::string, Entry> scenes_;
 };
 
 }  // namespace ssr::eval
