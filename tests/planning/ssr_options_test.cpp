@@ -169,7 +169,7 @@ TEST(SsrOptions, BadValuesGiveClearMessages) {
             "ssr.yaml: activation_persistence_cycles must be >= 1, got 0");
   EXPECT_EQ(load_error("semantic_activation_threshold: 1.5"),
             "ssr.yaml: semantic_activation_threshold must be in [0, 1], got 1.5");
-  EXPECT_EQ(load_error("instance_radius: 0"), "ssr.yaml: instance_radius must be > 0, got 0");
+  EXPECT_EQ(load_error("instance_radius: 0"), "ssr.yaml: instance_radius must be in (0, 20], got 0");
   EXPECT_EQ(load_error("lambda_semantic_saturation: -2"), "ssr.yaml: lambda_semantic_saturation must be > 0, got -2");
   EXPECT_NE(load_error("dynamic_lambdas: maybe").find("dynamic_lambdas"), std::string::npos);
   EXPECT_EQ(load_error("dynamic_lambda: true"),
@@ -190,13 +190,15 @@ TEST(SsrOptions, KeysThatScaleWorkAreBounded) {
   EXPECT_EQ(load_error("sensor_range: 50.5"), "ssr.yaml: sensor_range must be in (0, 50], got 50.5");
   EXPECT_EQ(load_error("semantic_radius: 21"), "ssr.yaml: semantic_radius must be in (0, 20], got 21");
   EXPECT_EQ(load_error("r_xy: 1e9"), "ssr.yaml: r_xy must be in (0, 20], got 1e+09");
+  EXPECT_EQ(load_error("context_radius: 1e9"), "ssr.yaml: context_radius must be in (0, 20], got 1e+09");
+  EXPECT_EQ(load_error("instance_radius: 20.5"), "ssr.yaml: instance_radius must be in (0, 20], got 20.5");
   EXPECT_EQ(load_error("subregion_size: 0.5"), "ssr.yaml: subregion_size must be >= 1 m, got 0.5");
   EXPECT_EQ(load_error("tsp_time_budget_ms: 1001"), "ssr.yaml: tsp_time_budget_ms must be in [0, 1000], got 1001");
   EXPECT_NE(load_error("occupancy: {resolution: 0.019}").find("occupancy.resolution must be in [0.02, 1]"),
             std::string::npos);
   YAML::Node node = embedded_config_yaml("ssr.yaml");
   for (const char* kv : {"coverage_rays=3600", "viewpoint_samples=10000", "global_samples_per_region=100",
-                         "sensor_range=50", "semantic_radius=20", "r_xy=20", "subregion_size=1",
+                         "sensor_range=50", "semantic_radius=20", "r_xy=20", "context_radius=20", "instance_radius=20", "subregion_size=1",
                          "tsp_time_budget_ms=1000", "occupancy.resolution=0.02"}) {
     apply_override(node, kv);
   }

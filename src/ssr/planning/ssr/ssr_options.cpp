@@ -57,7 +57,7 @@ constexpr int kMaxCoverageRays = 3600;          // 0.1 degree apart
 constexpr int kMaxViewpointSamples = 10000;     // x coverage_rays rays per cycle
 constexpr int kMaxGlobalSamplesPerRegion = 100;
 constexpr double kMaxSensorRange = 50.0;        // m: beyond the 40 m lidar
-constexpr double kMaxQueryRadius = 20.0;        // m: r_xy and semantic_radius
+constexpr double kMaxQueryRadius = 20.0;        // m: every radius of a semantic-index query
 constexpr double kMinSubregionSize = 1.0;       // m
 constexpr double kMaxTspTimeBudgetMs = 1000.0;  // one cycle's tour improvement
 
@@ -108,8 +108,8 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.positive("lambda_semantic_saturation", lambda_semantic_saturation);
   c.in_range("semantic_activation_threshold", semantic_activation_threshold, 0.0, 1.0);
   c.at_least("activation_persistence_cycles", activation_persistence_cycles, 1);
-  c.positive("instance_radius", instance_radius);
-  c.positive("context_radius", context_radius);
+  c.positive_at_most("instance_radius", instance_radius, kMaxQueryRadius);
+  c.positive_at_most("context_radius", context_radius, kMaxQueryRadius);
   c.in_range("context_threshold", context_threshold, 0.0, 1.0);
   c.positive("close_look_distance", close_look_distance);
   c.in_range("semantic_alpha", semantic_alpha, 0.0, 1.0);
