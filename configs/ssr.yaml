@@ -67,7 +67,6 @@ semantic_gain: false         # S_viewpoint = S_cov·(λ1 + λ2·S_sem-density): 
 context_check: false         # a target sighting with no related object near it (out of place) is trusted only after a close look
 context_radius: 2.0          # related objects within this of a sighting are its context [m]
 context_threshold: 0.3       # highest relevance among them below this = out of place; 1 = every sighting needs a close look
-close_look_distance: 2.0     # sightings from at most this far are close looks (confirmations of them needed) [m]
 region_evidence: false       # region semantic score = 1 − Π(1 − r) over the distinct related labels seen in it (room-type evidence adds up)
 
 # --- semantic cloud (§III-B) ---
@@ -87,6 +86,8 @@ merge_radius: 1.0            # sightings within this distance are the same objec
 success_distance: 1.0        # the benchmark's success distance [m] ...
 stop_margin: 0.25            # ... stop this much inside it; approach a cell one grid cell further in
 give_up_cycles: 40           # cycles without a path to the confirmed object before it is abandoned
+close_look: false            # every target must also be sighted in `confirmations` cycles from close by (context_check asks it of out-of-place ones only)
+close_look_distance: 2.0     # sightings from at most this far are close looks [m]
 verify_sightings: true       # drive toward an unconfirmed sighting so the camera looks again
 verify_distance: 8.0         # an unconfirmed sighting within this path distance [m] is checked before exploring on
 

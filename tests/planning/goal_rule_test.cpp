@@ -102,7 +102,12 @@ TEST(GoalRule, EveryPlannerReadsTheSharedKeys) {
     good["confirmations"] = 3;
     good["stop_margin"] = 0.3;
     good["search_distance"] = 40.0;
+    good["close_look"] = true;
+    good["close_look_distance"] = 1.5;
     EXPECT_NO_THROW(make_policy(info.name, {good, nullptr, 0})) << info.name;
+    YAML::Node far;
+    far["close_look_distance"] = 25.0;  // beyond the 20 m bound
+    EXPECT_THROW(make_policy(info.name, {far, nullptr, 0}), Error) << info.name;
   }
 }
 

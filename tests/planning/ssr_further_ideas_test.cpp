@@ -43,8 +43,7 @@ TEST(SsrFurtherIdeas, SemanticGainScalesWhatAViewpointReveals) {
 Detection toilet_at(double x) { return {"toilet", 0.9, {x, 0, 0.4}, 400}; }
 
 TEST(SsrFurtherIdeas, ASightingThatNeedsACloseLookIsTrustedOnlyAfterKCloseCycles) {
-  GoalTracker t({1.0, 0.25, 0.5, 2, 1.0, 40});
-  t.set_close_look_distance(2.0);
+  GoalTracker t({1.0, 0.25, 0.5, 2, 1.0, 40});  // close_look_distance 2 m (the default)
   t.reset("toilet");
   // Two sightings from 5 m: trusted by the plain rule.
   t.observe({toilet_at(5)}, 0, Vec2{0, 0});
@@ -66,11 +65,31 @@ TEST(SsrFurtherIdeas, ASightingThatNeedsACloseLookIsTrustedOnlyAfterKCloseCycles
   EXPECT_TRUE(t.confirmed({0, 0}).has_value());
 }
 
-TEST(SsrFurtherIdeas, WithoutACloseLookDistanceNoSightingIsClose) {
+TEST(SsrFurtherIdeas, WithoutTheRobotsPositionNoSightingIsClose) {
   GoalTracker t({1.0, 0.25, 0.5, 2, 1.0, 40});
   t.reset("toilet");
-  t.observe({toilet_at(0)}, 0, Vec2{0, 0});  // at the robot itself
+  t.observe({toilet_at(0)}, 0);
   EXPECT_EQ(t.clusters()[0].close_cycles, 0);
+  EXPECT_FALSE(t.clusters()[0].needs_close_look);  // close_look off: only context_check marks one
+}
+
+TEST(SsrFurtherIdeas, TheCloseLookKeyMarksEverySightingAndItsDistanceIsTheGoalRules) {
+  GoalRuleOptions o{1.0, 0.25, 0.5, 2, 1.0, 40};
+  o.close_look = true;
+  o.close_look_distance = 1.0;
+  GoalTracker t(o);
+  t.reset("toilet");
+  // Two cycles from 1.5 m (beyond 1 m): seen twice, not trusted.
+  t.observe({toilet_at(1.5)}, 0, Vec2{0, 0});
+  t.observe({toilet_at(1.5)}, 1, Vec2{0, 0});
+  ASSERT_EQ(t.clusters().size(), 1u);
+  EXPECT_TRUE(t.clusters()[0].needs_close_look);
+  EXPECT_EQ(t.clusters()[0].close_cycles, 0);
+  EXPECT_FALSE(t.confirmed({0, 0}).has_value());
+  // Two cycles from exactly 1 m: trusted.
+  t.observe({toilet_at(1.5)}, 2, Vec2{0.5, 0});
+  t.observe({toilet_at(1.5)}, 3, Vec2{0.5, 0});
+  EXPECT_TRUE(t.confirmed({0, 0}).has_value());
 }
 
 // --- 3. region evidence ---------------------------------------------------------------------------

@@ -383,22 +383,27 @@ struct LookAlikeRun {
   long long rejected = 0;  ///< candidates_rejected
 };
 
-LookAlikeRun run_look_alike(bool context_check, bool sink, const std::string& up_close) {
+LookAlikeRun run_look_alike(const std::string& planner, const std::vector<std::string>& overrides, bool sink,
+                            const std::string& up_close) {
   MiniWorld world = room_with_exit();
   world.target = Vec3{-2.0, -2.2, 0.4};
   world.sink_beside_target = sink;
   world.label_up_close = up_close;
   YAML::Node config;
-  apply_override(config, "camera_coverage=surfaces");
-  apply_override(config, std::string("context_check=") + (context_check ? "true" : "false"));
+  for (const auto& kv : overrides) apply_override(config, kv);
   PolicyContext ctx;
   ctx.config = config;
-  auto policy = make_policy("ssr", ctx);
+  auto policy = make_policy(planner, ctx);
   policy->reset({"toilet", "I need a toilet"});
   LookAlikeRun out;
   out.run = simulate(*policy, world, {1.5, 1.5, M_PI}, 300);
   out.rejected = policy->stats().counters["candidates_rejected"];
   return out;
+}
+
+LookAlikeRun run_look_alike(bool context_check, bool sink, const std::string& up_close) {
+  return run_look_alike("ssr", {"camera_coverage=surfaces", std::string("context_check=") + (context_check ? "true" : "false")},
+                        sink, up_close);
 }
 
 TEST(SsrPolicy, ContextCheckRejectsAnOutOfPlaceLookAlikeOnACloseLook) {
@@ -424,6 +429,27 @@ TEST(SsrPolicy, ContextCheckStillStopsAtARealTargetAndTrustsOneInPlace) {
   const RunResult in_place = run_look_alike(true, true, "laundry_hamper").run;
   ASSERT_TRUE(in_place.stopped) << in_place.reason;
   EXPECT_NE(in_place.reason.find("goal reached"), std::string::npos) << in_place.reason;
+}
+
+// The shared goal rule's close look (`--set planner.close_look=true`) doubts every sighting, in
+// place or not, in every planner with verification: the look-alike beside its sink is rejected up
+// close, and a real toilet is still confirmed there.
+TEST(SsrPolicy, TheSharedCloseLookRejectsALookAlikeInEveryPlanner) {
+  const Vec2 object{-2.0, -2.2};
+  for (const char* planner : {"ssr", "tare", "frontier", "dwfe"}) {
+    std::vector<std::string> keys{"close_look=true"};
+    if (std::string(planner) == "ssr" || std::string(planner) == "tare") keys.push_back("camera_coverage=surfaces");
+    const LookAlikeRun fooled = run_look_alike(planner, keys, true, "laundry_hamper");
+    EXPECT_GE(fooled.rejected, 1) << planner;
+    EXPECT_FALSE(fooled.run.stopped && distance(fooled.run.final_pose.position(), object) <= 1.0)
+        << planner << ": " << fooled.run.reason;
+    const RunResult real = run_look_alike(planner, keys, true, "").run;
+    EXPECT_TRUE(real.stopped && distance(real.final_pose.position(), object) <= 1.0) << planner << ": " << real.reason;
+    // Without the key the look-alike in place fools the planner (the control).
+    keys.erase(keys.begin());
+    const RunResult plain = run_look_alike(planner, keys, true, "laundry_hamper").run;
+    EXPECT_TRUE(plain.stopped && distance(plain.final_pose.position(), object) <= 1.0) << planner << ": " << plain.reason;
+  }
 }
 
 }  // namespace

@@ -9,6 +9,10 @@
 
 namespace ssr::planning {
 
+namespace {
+constexpr double kMaxCloseLookDistance = 20.0;  // m: beyond any sensor range the presets use
+}  // namespace
+
 bool GoalRuleOptions::is_valid(std::string* error) const {
   auto fail = [&](const std::string& m) {
     if (error) *error = m;
@@ -22,6 +26,8 @@ bool GoalRuleOptions::is_valid(std::string* error) const {
   if (confirmations < 1) return fail("confirmations must be >= 1");
   if (!(merge_radius > 0)) return fail("merge_radius must be > 0");
   if (give_up_cycles < 1) return fail("give_up_cycles must be >= 1");
+  if (!(close_look_distance > 0 && close_look_distance <= kMaxCloseLookDistance))
+    return fail("close_look_distance must be in (0, 20] m");
   return true;
 }
 
@@ -33,6 +39,8 @@ GoalRuleOptions read_goal_rule_options(ConfigReader& reader) {
   reader.get("confirmations", o.confirmations);
   reader.get("merge_radius", o.merge_radius);
   reader.get("give_up_cycles", o.give_up_cycles);
+  reader.get("close_look", o.close_look);
+  reader.get("close_look_distance", o.close_look_distance);
   std::string error;
   if (!o.is_valid(&error)) throw Error(reader.source() + ": " + error);
   return o;
@@ -85,6 +93,7 @@ int GoalTracker::observe(const std::vector<Detection>& detections, int cycle, st
     if (!best) {
       clusters_.push_back({});
       best = &clusters_.back();
+      best->needs_close_look = options_.close_look;
     }
     const double w = d.confidence;
     best->position = (best->position * best->weight + p * w) / (best->weight + w);
@@ -93,7 +102,7 @@ int GoalTracker::observe(const std::vector<Detection>& detections, int cycle, st
       ++best->cycles;
       best->last_cycle = cycle;
     }
-    if (robot && close_look_distance_ > 0 && distance(*robot, p) <= close_look_distance_ &&
+    if (robot && distance(*robot, p) <= options_.close_look_distance &&
         best->close_last_cycle != cycle) {
       ++best->close_cycles;
       best->close_last_cycle = cycle;

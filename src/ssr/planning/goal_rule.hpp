@@ -41,6 +41,10 @@ struct GoalRuleOptions {
   int confirmations = 2;              ///< cycles with a sighting before the target is trusted
   double merge_radius = 1.0;          ///< sightings this close are the same object (m)
   int give_up_cycles = 40;            ///< cycles without a path before a target is abandoned
+  /// Close look: every target is trusted only after `confirmations` cycles with a sighting from
+  /// within close_look_distance as well (the detector errs least close by; docs/evaluation.md).
+  bool close_look = false;
+  double close_look_distance = 2.0;  ///< a sighting from at most this far is a close one (m)
   double reach() const { return success_distance - stop_margin; }
   bool is_valid(std::string* error) const;
 };
@@ -74,8 +78,9 @@ class GoalTracker {
     int cycles = 0;
     int last_cycle = -1;
     bool abandoned = false;
-    /// Close-look rule (`ssr` context_check, docs/planner.md §11.2): a cluster marked so is trusted
-    /// only after `confirmations` cycles with a sighting from within the close-look distance.
+    /// Close-look rule (the `close_look` key, or `ssr`'s context_check, docs/planner.md §11.2): a
+    /// cluster marked so is trusted only after `confirmations` cycles with a sighting from within
+    /// close_look_distance.
     bool needs_close_look = false;
     int close_cycles = 0;
     int close_last_cycle = -1;
@@ -86,10 +91,8 @@ class GoalTracker {
       : options_(options), matcher_(std::move(reasoner)) {}
   void reset(const std::string& category);
   /// Feeds one cycle's detections; returns how many were confident sightings of the target.
-  /// With `robot`, a sighting from within close_look_distance() also counts as a close one.
+  /// With `robot`, a sighting from within close_look_distance also counts as a close one.
   int observe(const std::vector<Detection>& detections, int cycle, std::optional<Vec2> robot = std::nullopt);
-  /// Sightings from at most this far (m) count as close looks; 0 (default) = never.
-  void set_close_look_distance(double metres) { close_look_distance_ = metres; }
   /// Seen in `confirmations` cycles, and in as many close ones when it needs a close look.
   bool trusted(const Cluster& c) const;
   /// Index of the confirmed, not abandoned cluster nearest `robot`, if any.
@@ -106,7 +109,6 @@ class GoalTracker {
   GoalRuleOptions options_;
   CategoryMatcher matcher_;
   std::vector<Cluster> clusters_;
-  double close_look_distance_ = 0.0;
 };
 
 /// The nearest cell the robot's field reached a little (one cell) inside reach() of `target`, so

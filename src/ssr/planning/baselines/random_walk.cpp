@@ -65,7 +65,7 @@ Command RandomWalkPolicy::step(const Observation& obs) {
   const Vec2 robot = obs.pose.position();
   grid_->integrate(obs.lidar_origin, obs.lidar_world);
   grid_->mark_free_disc(robot, ex.occupancy.robot_radius);
-  tracker_.observe(obs.detections, cycle_++);
+  tracker_.observe(obs.detections, cycle_++, robot);
   mapping::DistanceFieldOptions df;
   df.max_distance = ex.search_distance;
   field_.compute(*grid_, robot, df);

@@ -201,7 +201,7 @@ Command SemanticExplorer::step(const Observation& obs) {
   grid_->integrate(obs.lidar_origin, obs.lidar_world);
   grid_->mark_free_disc(robot, options_.explorer.occupancy.robot_radius);
   if (options_.camera_sweep) camera_.update(*grid_, obs.pose);
-  tracker_.observe(obs.detections, cycle_);
+  tracker_.observe(obs.detections, cycle_, robot);
   ++cycle_;
   add_ms("mapping", ms_since(t0));
 

@@ -111,7 +111,6 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.positive_at_most("instance_radius", instance_radius, kMaxQueryRadius);
   c.positive_at_most("context_radius", context_radius, kMaxQueryRadius);
   c.in_range("context_threshold", context_threshold, 0.0, 1.0);
-  c.positive("close_look_distance", close_look_distance);
   c.in_range("semantic_alpha", semantic_alpha, 0.0, 1.0);
   c.at_least("coverage_cells", coverage_cells, 1);
   if (c.ok && coverage_cells > 64) c.fail("coverage_cells must be <= 64, got " + std::to_string(coverage_cells));
@@ -191,7 +190,6 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("context_check", o.context_check);
   r.get("context_radius", o.context_radius);
   r.get("context_threshold", o.context_threshold);
-  r.get("close_look_distance", o.close_look_distance);
   r.get("region_evidence", o.region_evidence);
   r.get("semantic_alpha", o.semantic_alpha);
   r.get("coverage_cells", o.coverage_cells);

@@ -85,7 +85,6 @@ struct SsrOptions {
   bool context_check = false;         ///< a target sighting with no related object near it needs a close look (§11.2)
   double context_radius = 2.0;        ///< related objects within this of a sighting are its context [m]
   double context_threshold = 0.3;     ///< context relevance below this = out of place; 1 = every sighting
-  double close_look_distance = 2.0;   ///< a sighting from at most this far is a close look [m]
   bool region_evidence = false;       ///< region semantic score = noisy-OR of its distinct related labels (§11.3)
 
   // --- semantic cloud (§III-B) ---------------------------------------------------------------

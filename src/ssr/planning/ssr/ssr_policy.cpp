@@ -89,7 +89,6 @@ SsrPolicy::SsrPolicy(SsrOptions options, std::shared_ptr<reasoning::Reasoner> re
       region_planner_(options_),
       tsp_(make_tsp_solver()) {
   if (options_.density_over_instances) semantic_.track_instances(options_.instance_radius);
-  if (options_.context_check) goals_.set_close_look_distance(options_.close_look_distance);
 }
 
 void SsrPolicy::reset(const Goal& goal) {
@@ -324,7 +323,9 @@ std::optional<Command> SsrPolicy::approach(const Vec2& robot) {
 void SsrPolicy::mark_out_of_place_sightings() {
   for (std::size_t i = 0; i < goals_.clusters().size(); ++i) {
     auto& c = goals_.cluster(i);
-    if (!c.abandoned) c.needs_close_look = sighting_context(c.position) < options_.context_threshold;
+    if (!c.abandoned) {
+      c.needs_close_look = options_.goal.close_look || sighting_context(c.position) < options_.context_threshold;
+    }
   }
 }
 
