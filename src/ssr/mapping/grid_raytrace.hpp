@@ -46,37 +46,70 @@ struct Axis {
 
 }  // namespace raytrace_detail
 
-/// Visits, in order, every cell the segment a->b passes through, from a's cell to b's cell
-/// inclusive, calling `visit(CellIndex, t_enter, t_exit)` with the segment parameters in [0, 1]
-/// where it enters and leaves that cell. Stops early when `visit` returns false. Consecutive cells
-/// share an edge (4-connected); the number of cells is |dx| + |dy| + 1 in cells, so the walk always
-/// ends exactly at b's cell even when rounding makes boundary crossings ambiguous.
-/// Returns false if stopped early.
+/// The walk of trace_segment as a value, for hot loops written without a callback (a callback's
+/// captured state tends to live in memory; a local walk stays in registers):
+///   for (SegmentWalk w(a, b, res);; ) { use(w.x, w.y, w.t_enter, w.t_exit); if (!w.advance()) break; }
+/// Consecutive cells share an edge (4-connected); the number of cells is |dx| + |dy| + 1 in cells,
+/// so the walk always ends exactly at b's cell even when rounding makes boundary crossings ambiguous.
+struct SegmentWalk {
+  int x = 0, y = 0;     ///< the current cell
+  double t_enter = 0;   ///< segment parameter in [0, 1] where the walk enters it ...
+  double t_exit = 1.0;  ///< ... and leaves it
+
+  SegmentWalk(const Vec2& a, const Vec2& b, double resolution) {
+    const raytrace_detail::Axis ax(a.x, b.x, resolution);
+    const raytrace_detail::Axis ay(a.y, b.y, resolution);
+    x = ax.cell, y = ay.cell;
+    end_x_ = ax.end, end_y_ = ay.end;
+    step_x_ = ax.step, step_y_ = ay.step;
+    tx_ = ax.t_max, ty_ = ay.t_max;
+    dtx_ = ax.t_delta, dty_ = ay.t_delta;
+    remaining_ = std::abs(ax.end - ax.cell) + std::abs(ay.end - ay.cell);
+    decide();
+  }
+  /// Cells left to visit, the current one included.
+  int cells_left() const { return remaining_ + 1; }
+  /// Moves to the next cell; false (and no move) at b's cell.
+  bool advance() {
+    if (remaining_ == 0) return false;
+    --remaining_;
+    t_enter = t_exit;
+    if (next_is_x_) {
+      x += step_x_;
+      tx_ += dtx_;
+    } else {
+      y += step_y_;
+      ty_ += dty_;
+    }
+    decide();
+    return true;
+  }
+
+ private:
+  void decide() {
+    if (remaining_ == 0) {
+      t_exit = 1.0;
+      return;
+    }
+    // Once an axis has reached its end cell it must not step again (robust against rounding).
+    next_is_x_ = y == end_y_ || (x != end_x_ && tx_ < ty_);
+    t_exit = std::min(next_is_x_ ? tx_ : ty_, 1.0);
+  }
+
+  int end_x_ = 0, end_y_ = 0, step_x_ = 0, step_y_ = 0, remaining_ = 0;
+  double tx_ = 0, ty_ = 0, dtx_ = 0, dty_ = 0;
+  bool next_is_x_ = false;
+};
+
+/// Visits, in order, every cell the segment a->b passes through (SegmentWalk), from a's cell to
+/// b's cell inclusive, calling `visit(CellIndex, t_enter, t_exit)`. Stops early when `visit`
+/// returns false. Returns false if stopped early.
 template <typename Visit>
 bool trace_segment(const Vec2& a, const Vec2& b, double resolution, Visit&& visit) {
-  raytrace_detail::Axis ax(a.x, b.x, resolution);
-  raytrace_detail::Axis ay(a.y, b.y, resolution);
-  const int steps = std::abs(ax.end - ax.cell) + std::abs(ay.end - ay.cell);
-  // The walking state in locals, stepped by branch: a reference to "the axis that steps" would
-  // keep both axes in memory, and this loop runs for every cell of every lidar and coverage ray.
-  int x = ax.cell, y = ay.cell;
-  double tx = ax.t_max, ty = ay.t_max;
-  double t = 0.0;
-  for (int k = 0; k < steps; ++k) {
-    // Once an axis has reached its end cell it must not step again (robust against rounding).
-    const bool step_x = y == ay.end || (x != ax.end && tx < ty);
-    const double t_exit = std::min(step_x ? tx : ty, 1.0);
-    if (!visit(CellIndex{x, y}, t, t_exit)) return false;
-    t = t_exit;
-    if (step_x) {
-      x += ax.step;
-      tx += ax.t_delta;
-    } else {
-      y += ay.step;
-      ty += ay.t_delta;
-    }
+  for (SegmentWalk w(a, b, resolution);;) {
+    if (!visit(CellIndex{w.x, w.y}, w.t_enter, w.t_exit)) return false;
+    if (!w.advance()) return true;
   }
-  return visit(CellIndex{x, y}, t, 1.0);
 }
 
 /// Like trace_segment but conservative at corners: when the segment passes exactly (within

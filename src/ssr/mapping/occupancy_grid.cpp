@@ -91,6 +91,7 @@ void OccupancyGrid::grow_to_include(const CellIndex& lo_in, const CellIndex& hi_
   regrid(hit_z_hi_, std::uint8_t{0}, min_, old_w, old_h, nmin, new_w, new_h);
   regrid(occupied_neighbours_, std::uint16_t{0}, min_, old_w, old_h, nmin, new_w, new_h);
   regrid(scan_stamp_, std::uint32_t{0}, min_, old_w, old_h, nmin, new_w, new_h);
+  regrid(settled_stamp_, std::uint32_t{0}, min_, old_w, old_h, nmin, new_w, new_h);
   regrid(scan_flags_, std::uint8_t{0}, min_, old_w, old_h, nmin, new_w, new_h);
   min_ = nmin;
   max_ = nmax;

@@ -117,6 +117,19 @@ class OccupancyGrid {
   CellState state(const CellIndex& c) const {
     return contains(c) ? cells_[offset(c)] : CellState::kUnknown;
   }
+  /// A copy of what state() reads, for hot loops: the compiler can keep a local copy in registers,
+  /// while a grid reached through a reference must be re-read after every store in the loop.
+  struct StateView {
+    const CellState* cells;
+    CellIndex min, max;
+    std::size_t width;
+    CellState state(const CellIndex& c) const {
+      if (c.x < min.x || c.x > max.x || c.y < min.y || c.y > max.y) return CellState::kUnknown;
+      return cells[static_cast<std::size_t>(c.y - min.y) * width + static_cast<std::size_t>(c.x - min.x)];
+    }
+  };
+  /// Valid until the grid next changes.
+  StateView state_view() const { return {cells_.data(), min_, max_, static_cast<std::size_t>(width())}; }
   /// Known free and farther than inflation_radius() from every occupied cell centre. O(1).
   bool is_traversable(const CellIndex& c) const {
     if (!contains(c)) return false;
@@ -155,7 +168,7 @@ class OccupancyGrid {
   void set_state(std::size_t off, const CellIndex& c, CellState s);
   void update_inflation_around(const CellIndex& c, int delta);
   void touch_hit(const CellIndex& c, double z);
-  void touch_miss(const CellIndex& c, double z_lo, double z_hi, bool may_contradict);
+  void touch_miss(std::size_t off, double z_lo, double z_hi, bool may_contradict);
   void apply_scan(ScanUpdateStats& stats);
   double height_quantum() const;
 
@@ -168,8 +181,18 @@ class OccupancyGrid {
   std::vector<std::uint8_t> hit_z_hi_;
   std::vector<std::uint16_t> occupied_neighbours_;  ///< occupied cells within the inflation radius
   std::vector<std::uint32_t> scan_stamp_;  ///< scan id of the last update (one update per scan)
+  /// Scan id once no further ray of that scan can change what it does to the cell (hit,
+  /// contradicted, or missed while not occupied): the clearing pass skips it with one test.
+  std::vector<std::uint32_t> settled_stamp_;
   std::vector<std::uint32_t> touched_;     ///< offsets touched by the current scan (reused)
   std::vector<std::uint8_t> scan_flags_;   ///< per-cell flags for the current scan
+  /// One ray's cells that need touch_miss, in walk order (reused; see the clearing pass).
+  struct PendingMiss {
+    std::size_t off;
+    double z_lo, z_hi;
+    bool may_contradict;
+  };
+  std::vector<PendingMiss> pending_misses_;
   std::vector<CellIndex> inflation_disc_;  ///< offsets within the inflation radius
   int inflation_cells_ = 0;                ///< inflation radius rounded up to cells
   std::uint32_t scan_id_ = 0;

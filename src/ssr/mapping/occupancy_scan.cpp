@@ -34,9 +34,7 @@ namespace ssr::mapping {
 
 namespace {
 
-// kSettled: no further ray of this scan can change what the scan does to the cell (it is hit,
-// contradicted, or missed while not occupied), so the clearing pass skips it with one test.
-enum ScanFlag : std::uint8_t { kHit = 1, kMiss = 2, kContradict = 4, kSettled = 8 };
+enum ScanFlag : std::uint8_t { kHit = 1, kMiss = 2, kContradict = 4 };
 constexpr int kHeightLevels = 255;  // hit heights are stored in one byte across the band
 
 }  // namespace
@@ -54,7 +52,8 @@ void OccupancyGrid::touch_hit(const CellIndex& c, double z) {
       static_cast<std::uint8_t>(std::clamp(std::ceil(level), 0.0, double{kHeightLevels}));
   if (scan_stamp_[off] != scan_id_) {
     scan_stamp_[off] = scan_id_;
-    scan_flags_[off] = kHit | kSettled;
+    scan_flags_[off] = kHit;
+    settled_stamp_[off] = scan_id_;
     touched_.push_back(static_cast<std::uint32_t>(off));
     if (cells_[off] != CellState::kOccupied) {  // start a fresh height range
       hit_z_lo_[off] = lo;
@@ -66,8 +65,7 @@ void OccupancyGrid::touch_hit(const CellIndex& c, double z) {
   hit_z_hi_[off] = std::max(hit_z_hi_[off], hi);
 }
 
-void OccupancyGrid::touch_miss(const CellIndex& c, double z_lo, double z_hi, bool may_contradict) {
-  const std::size_t off = offset(c);
+void OccupancyGrid::touch_miss(std::size_t off, double z_lo, double z_hi, bool may_contradict) {
   if (scan_stamp_[off] != scan_id_) {
     scan_stamp_[off] = scan_id_;
     scan_flags_[off] = 0;
@@ -77,7 +75,7 @@ void OccupancyGrid::touch_miss(const CellIndex& c, double z_lo, double z_hi, boo
   if (flags & (kHit | kContradict)) return;
   flags |= kMiss;
   if (cells_[off] != CellState::kOccupied) {
-    flags |= kSettled;
+    settled_stamp_[off] = scan_id_;
     return;
   }
   if (!may_contradict) return;
@@ -85,7 +83,10 @@ void OccupancyGrid::touch_miss(const CellIndex& c, double z_lo, double z_hi, boo
   const double tol = options_.clear_height_tolerance;
   const double hit_lo = base + hit_z_lo_[off] * height_quantum() - tol;
   const double hit_hi = base + hit_z_hi_[off] * height_quantum() + tol;
-  if (z_lo <= hit_hi && z_hi >= hit_lo) flags |= kContradict | kSettled;
+  if (z_lo <= hit_hi && z_hi >= hit_lo) {
+    flags |= kContradict;
+    settled_stamp_[off] = scan_id_;
+  }
 }
 
 void OccupancyGrid::apply_scan(ScanUpdateStats& stats) {
@@ -148,6 +149,7 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
   grow_to_include(lo, hi);
   if (++scan_id_ == 0) {  // wrapped: old stamps could collide with new ids
     std::fill(scan_stamp_.begin(), scan_stamp_.end(), 0u);
+    std::fill(settled_stamp_.begin(), settled_stamp_.end(), 0u);
     scan_id_ = 1;
   }
 
@@ -171,9 +173,8 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
   // The grid does not grow during this pass: its bounds and arrays are read through locals, which
   // the compiler cannot keep in registers across the byte stores of touch_miss otherwise.
   const int min_x = min_.x, min_y = min_.y;
-  const std::size_t w = static_cast<std::size_t>(width());
-  const std::uint32_t* const stamp = scan_stamp_.data();
-  const std::uint8_t* const flags = scan_flags_.data();
+  const std::size_t width = static_cast<std::size_t>(this->width());
+  const std::uint32_t* const settled = settled_stamp_.data();
   const std::uint32_t id = scan_id_;
   for (const Vec3& p : points) {
     if (!ray_end(p, end, truncated)) continue;
@@ -199,21 +200,32 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
                      ? 1.0 - options_.contradiction_margin / length_2d
                      : 0.0;
     }
-    trace_segment(origin.xy(), end.xy(), res, [&](const CellIndex& c, double t0, double t1) {
-      if (t0 > t_end) return false;  // the rest of the ray is above the band
-      const std::size_t off = static_cast<std::size_t>(c.y - min_y) * w + static_cast<std::size_t>(c.x - min_x);
-      if (is_hit && off == end_off) return true;
+    // The walk is written out and collects the cells to update in room made beforehand, so the
+    // loop holds no call and its state stays in registers (it runs for every cell of ~10 000 rays
+    // per scan). Updating them after the walk changes nothing: a walk crosses each cell once, so
+    // no cell's update can change what the same ray does to a later cell.
+    SegmentWalk w(origin.xy(), end.xy(), res);
+    const std::size_t most = static_cast<std::size_t>(w.cells_left());
+    if (pending_misses_.size() < most) pending_misses_.resize(most);
+    PendingMiss* const pending = pending_misses_.data();
+    std::size_t n = 0;
+    do {
+      if (w.t_enter > t_end) break;  // the rest of the ray is above the band
+      const std::size_t off = static_cast<std::size_t>(w.y - min_y) * width + static_cast<std::size_t>(w.x - min_x);
+      if (is_hit && off == end_off) continue;
       // Fast path: most cells near the sensor are crossed by many rays of the scan; once a cell
       // is hit, contradicted, or marked missed while not occupied, further rays change nothing.
-      if (stamp[off] == id && (flags[off] & kSettled)) return true;
-      const double s0 = std::max(t0, t_begin);
-      const double s1 = std::min(t1, t_end);
-      if (s0 > s1) return true;
+      if (settled[off] == id) continue;
+      const double s0 = std::max(w.t_enter, t_begin);
+      const double s1 = std::min(w.t_exit, t_end);
+      if (s0 > s1) continue;
       const double z0 = origin.z + s0 * dz;
       const double z1 = origin.z + s1 * dz;
-      touch_miss(c, std::min(z0, z1), std::max(z0, z1), t1 <= t_margin);
-      return true;
-    });
+      pending[n++] = {off, std::min(z0, z1), std::max(z0, z1), w.t_exit <= t_margin};
+    } while (w.advance());
+    for (std::size_t i = 0; i < n; ++i) {
+      touch_miss(pending[i].off, pending[i].z_lo, pending[i].z_hi, pending[i].may_contradict);
+    }
   }
   apply_scan(stats);
   return stats;

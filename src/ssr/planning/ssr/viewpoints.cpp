@@ -11,34 +11,55 @@
 namespace ssr::planning::ssr_planner {
 namespace {
 
-// Casts the S_cov rays from v; ray k ends at v + reach[k]. state(c) gives the occupancy state,
-// covered(c) whether the camera has already looked at a known cell. Counted ("unobserved"):
-// unknown cells up to unknown_depth into unknown space, and known cells the camera has not covered
-// (a ray stops after an occupied cell). Calls emit(k, c) for every counted cell c of ray k (a cell
-// may be emitted by several rays).
-template <typename StateFn, typename CoveredFn, typename EmitFn>
-void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const ViewpointParams& p, double resolution,
-                        StateFn&& state, CoveredFn&& covered, EmitFn&& emit) {
+// The cells S_cov's rays counted, ray by ray: ray k's keys are keys[begin(k), end[k]).
+struct RayCells {
+  std::vector<std::uint64_t> keys;
+  std::vector<std::uint32_t> end;
+  std::uint32_t begin(int k) const { return k == 0 ? 0 : end[static_cast<std::size_t>(k - 1)]; }
+};
+
+// Casts the S_cov rays from v into `out`; ray k ends at v + reach[k] and counts at most
+// `max_cells_per_ray` cells. state(c) gives the occupancy state, covered(c) whether the camera has
+// already looked at a known cell. Counted ("unobserved"): unknown cells up to unknown_depth into
+// unknown space, and known cells the camera has not covered (a ray stops after an occupied cell).
+// A cell may be counted by several rays.
+template <typename StateFn, typename CoveredFn>
+void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const ViewpointParams& params, double resolution,
+                        int max_cells_per_ray, StateFn&& state, CoveredFn&& covered, RayCells& out) {
+  // The parameters the walk reads, as locals: through the reference they would be re-read after
+  // every store.
+  struct {
+    int rays;
+    double sensor_range, unknown_depth;
+    CameraCoverageMode camera_mode;
+  } const p{params.rays, params.sensor_range, params.unknown_depth, params.camera_mode};
+  const std::size_t capacity = static_cast<std::size_t>(p.rays) * static_cast<std::size_t>(max_cells_per_ray);
+  if (out.keys.size() < capacity) out.keys.resize(capacity);
+  out.end.resize(static_cast<std::size_t>(p.rays));
+  // The walk is written out and stores through a raw pointer into room made beforehand: it runs for
+  // every cell of 120 rays of 120 viewpoints per replan, and with no call in the loop (a vector's
+  // growth) its state stays in registers.
+  std::uint64_t* const keys = out.keys.data();
+  std::uint32_t n = 0;
   for (int k = 0; k < p.rays; ++k) {
-    const Vec2 end = v + reach[static_cast<std::size_t>(k)];
     double unknown_start = -1.0;  // metres along the ray where unknown space began
-    // Inlined into the walk (GCC keeps it out of line otherwise): it runs for every cell of
-    // 120 rays of 120 viewpoints per replan.
-    auto visit = [&](const CellIndex& c, double t_enter, double) __attribute__((always_inline)) {
+    for (mapping::SegmentWalk w(v, v + reach[static_cast<std::size_t>(k)], resolution);;) {
+      const CellIndex c{w.x, w.y};
       const mapping::CellState s = state(c);
       if (s == mapping::CellState::kUnknown) {
-        const double along = t_enter * p.sensor_range;
+        const double along = w.t_enter * p.sensor_range;
         if (unknown_start < 0) unknown_start = along;
-        if (along - unknown_start > p.unknown_depth) return false;
-        emit(k, c);
-        return true;
+        if (along - unknown_start > p.unknown_depth) break;
+        keys[n++] = pack_cell(c);
+      } else {
+        const bool counts = p.camera_mode == CameraCoverageMode::kCells ||
+                            (p.camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied);
+        if (counts && !covered(c)) keys[n++] = pack_cell(c);
+        if (s == mapping::CellState::kOccupied) break;
       }
-      const bool counts = p.camera_mode == CameraCoverageMode::kCells ||
-                          (p.camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied);
-      if (counts && !covered(c)) emit(k, c);
-      return s != mapping::CellState::kOccupied;
-    };
-    mapping::trace_segment(v, end, resolution, visit);
+      if (!w.advance()) break;
+    }
+    out.end[static_cast<std::size_t>(k)] = n;
   }
 }
 
@@ -78,11 +99,10 @@ bool in_sector(int k, double heading, const ViewpointParams& p) {
 }
 
 // The heading (of kViewHeadings) whose sector's rays count the most distinct cells, and those
-// cells. `per_ray[k]` are the cells ray k emitted; `sector_rays[h]` the rays within heading h's
-// sector; `fresh(c)` dedups within one heading (it is reset by `next_heading()`).
+// cells. `rays` holds the cells each ray counted; `sector_rays[h]` the rays within heading h's
+// sector; `fresh(key)` dedups within one heading (it is reset by `next_heading()`).
 template <typename Fresh, typename Next>
-std::pair<double, std::vector<std::uint64_t>> best_sector(const std::vector<std::vector<std::uint64_t>>& per_ray,
-                                                          const std::vector<std::vector<int>>& sector_rays,
+std::pair<double, std::vector<std::uint64_t>> best_sector(const RayCells& rays, const std::vector<std::vector<int>>& sector_rays,
                                                           Fresh&& fresh, Next&& next_heading) {
   int best = -1;
   int best_count = -1;
@@ -90,7 +110,7 @@ std::pair<double, std::vector<std::uint64_t>> best_sector(const std::vector<std:
     next_heading();
     int count = 0;
     for (const int k : sector_rays[static_cast<std::size_t>(h)]) {
-      for (const auto key : per_ray[static_cast<std::size_t>(k)]) count += fresh(key) ? 1 : 0;
+      for (std::uint32_t i = rays.begin(k); i < rays.end[static_cast<std::size_t>(k)]; ++i) count += fresh(rays.keys[i]) ? 1 : 0;
     }
     if (count > best_count) best = h, best_count = count;
   }
@@ -99,8 +119,8 @@ std::pair<double, std::vector<std::uint64_t>> best_sector(const std::vector<std:
   std::vector<std::uint64_t> cells;
   cells.reserve(static_cast<std::size_t>(best_count));
   for (const int k : sector_rays[static_cast<std::size_t>(best)]) {
-    for (const auto key : per_ray[static_cast<std::size_t>(k)]) {
-      if (fresh(key)) cells.push_back(key);
+    for (std::uint32_t i = rays.begin(k); i < rays.end[static_cast<std::size_t>(k)]; ++i) {
+      if (fresh(rays.keys[i])) cells.push_back(rays.keys[i]);
     }
   }
   std::sort(cells.begin(), cells.end());
@@ -108,14 +128,6 @@ std::pair<double, std::vector<std::uint64_t>> best_sector(const std::vector<std:
 }
 
 }  // namespace
-
-std::uint64_t pack_cell(const CellIndex& c) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) | static_cast<std::uint32_t>(c.y);
-}
-
-CellIndex unpack_cell(std::uint64_t key) {
-  return {static_cast<int>(static_cast<std::uint32_t>(key >> 32)), static_cast<int>(static_cast<std::uint32_t>(key))};
-}
 
 ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution)
     : params_(params), resolution_(resolution) {
@@ -140,16 +152,19 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
       if (in_sector(k, heading, params_)) sector_rays_[static_cast<std::size_t>(h)].push_back(k);
     }
   }
-  std::vector<std::uint64_t> cells;
+  window_half_ = static_cast<int>(std::ceil(params_.sensor_range / resolution_)) + 2;
   const Vec2 centre{resolution_ / 2, resolution_ / 2};
   const auto world = params_.camera_mode == CameraCoverageMode::kCells ? mapping::CellState::kFree
                                                                        : mapping::CellState::kUnknown;
+  RayCells rays;
   cast_coverage_rays(
-      centre, ray_reach_, params_, resolution_, [&](const CellIndex&) { return world; }, [](const CellIndex&) { return false; },
-      [&](int k, const CellIndex& c) {
-        if (all_around(params_) || in_sector(k, 0.0, params_)) cells.push_back(pack_cell(c));
-      });
-  window_half_ = static_cast<int>(std::ceil(params_.sensor_range / resolution_)) + 2;
+      centre, ray_reach_, params_, resolution_, max_cells_per_ray(), [&](const CellIndex&) { return world; },
+      [](const CellIndex&) { return false; }, rays);
+  std::vector<std::uint64_t> cells;
+  for (int k = 0; k < params_.rays; ++k) {
+    if (!all_around(params_) && !in_sector(k, 0.0, params_)) continue;
+    cells.insert(cells.end(), rays.keys.begin() + rays.begin(k), rays.keys.begin() + rays.end[static_cast<std::size_t>(k)]);
+  }
   sort_unique(cells);
   max_coverage_ = std::max<int>(1, static_cast<int>(cells.size()));
 }
@@ -181,29 +196,26 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
   const CellIndex vc = grid.to_index(v);
   const int side = 2 * window_half_ + 1;
   // True the first time cell c is seen since the last stamp change.
-  auto fresh = [&](const CellIndex& c) {
+  auto fresh = [&](std::uint64_t key) {
+    const CellIndex c = unpack_cell(key);
     const int lx = c.x - vc.x + window_half_, ly = c.y - vc.y + window_half_;
     auto& st = scratch.stamp[static_cast<std::size_t>(ly) * static_cast<std::size_t>(side) + static_cast<std::size_t>(lx)];
     if (st == scratch.id) return false;
     st = scratch.id;
     return true;
   };
-  auto state = [&](const CellIndex& c) { return grid.state(c); };
+  const mapping::OccupancyGrid::StateView view = grid.state_view();
+  auto state = [&](const CellIndex& c) { return view.state(c); };
   auto covered = [&](const CellIndex& c) { return camera == nullptr || camera->covered(c); };
+  // Per-thread, so the buffer keeps its capacity from one evaluation to the next.
+  thread_local RayCells rays;
+  cast_coverage_rays(v, ray_reach_, params_, resolution_, max_cells_per_ray(), state, covered, rays);
   if (all_around(params_)) {
-    cast_coverage_rays(v, ray_reach_, params_, resolution_, state, covered, [&](int, const CellIndex& c) {
-      if (fresh(c)) out.unknown_cells.push_back(pack_cell(c));
-    });
+    for (std::uint32_t i = 0; i < rays.end.back(); ++i) {
+      if (fresh(rays.keys[i])) out.unknown_cells.push_back(rays.keys[i]);
+    }
   } else {
-    // Per-thread, so the rays' cell lists keep their capacity from one evaluation to the next.
-    thread_local std::vector<std::vector<std::uint64_t>> per_ray;
-    per_ray.resize(static_cast<std::size_t>(params_.rays));
-    for (auto& cells : per_ray) cells.clear();
-    cast_coverage_rays(v, ray_reach_, params_, resolution_, state, covered,
-                       [&](int k, const CellIndex& c) { per_ray[static_cast<std::size_t>(k)].push_back(pack_cell(c)); });
-    auto [heading, cells] = best_sector(
-        per_ray, sector_rays_, [&](std::uint64_t key) { return fresh(unpack_cell(key)); },
-        [&] { scratch_for(window_half_); });
+    auto [heading, cells] = best_sector(rays, sector_rays_, fresh, [&] { scratch_for(window_half_); });
     out.heading = heading;
     out.unknown_cells = std::move(cells);
   }

@@ -85,8 +85,13 @@ struct ViewpointSet {
   std::vector<std::size_t> final;     ///< picked by stage 2, in pick order (blue)
 };
 
-std::uint64_t pack_cell(const CellIndex& c);
-CellIndex unpack_cell(std::uint64_t key);
+// Inline: called for every cell a coverage ray counts.
+inline std::uint64_t pack_cell(const CellIndex& c) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) | static_cast<std::uint32_t>(c.y);
+}
+inline CellIndex unpack_cell(std::uint64_t key) {
+  return {static_cast<int>(static_cast<std::uint32_t>(key >> 32)), static_cast<int>(static_cast<std::uint32_t>(key))};
+}
 
 class ViewpointEvaluator {
  public:
@@ -112,6 +117,8 @@ class ViewpointEvaluator {
   double resolution_;
   int max_coverage_ = 1;
   int window_half_ = 1;  ///< cells from a viewpoint to the edge of what its rays can reach
+  /// A ray crosses at most |dx| + |dy| + 1 cells, each at most window_half_ - 1.
+  int max_cells_per_ray() const { return 2 * window_half_; }
   std::vector<Vec2> ray_reach_;  ///< ray k's end relative to the viewpoint (no trig per evaluation)
   std::vector<std::vector<int>> sector_rays_;  ///< per heading of kViewHeadings: the rays in its sector
 };
