@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "ssr/core/error.hpp"
+#include "ssr/planning/ssr/format_point.hpp"
 #include "ssr/planning/ssr/path_costs.hpp"
 #include "ssr/reasoning/reasoner.hpp"
 
@@ -59,12 +60,6 @@ SsrOptions validated(SsrOptions o) {
   std::string error;
   if (!o.is_valid(&error)) throw Error("ssr planner options: " + error);
   return o;
-}
-
-std::string fmt_point(const Vec2& p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", p.x, p.y);
-  return buf;
 }
 
 // Rays across the camera FOV for the coverage layer: as dense as the S_cov rays.
@@ -297,74 +292,6 @@ std::optional<Command> SsrPolicy::keep_commitment(const std::optional<mapping::R
   return follow(std::move(*path), goal, why, "explore", goal_kind_);
 }
 
-std::optional<Command> SsrPolicy::approach(const Vec2& robot) {
-  const auto index = goals_.confirmed(robot);
-  if (!index) return std::nullopt;
-  const Vec2 goal = goals_.clusters()[*index].position;
-  if (const auto cell = approach_cell(*grid_, field_, goal, options_.goal)) {
-    if (auto path = field_.path_to(*grid_, *cell)) {
-      approach_failures_ = 0;
-      ++stats_.counters["approach_plans"];
-      return follow(std::move(*path), grid_->to_world(*cell),
-                    "approach: " + goal_.category + " confirmed at " + fmt_point(goal), "approach");
-    }
-  }
-  if (++approach_failures_ >= options_.goal.give_up_cycles) {
-    goals_.cluster(*index).abandoned = true;
-    approach_failures_ = 0;
-    ++stats_.counters["targets_abandoned"];
-  }
-  return std::nullopt;
-}
-
-// context_check (docs/planner.md §11.2): stopping at a look-alike ends the episode, so a sighting with
-// no related object around it must also be seen from close by, where the detector errs least.
-// Re-judged every cycle, as the context fills in; without semantics nothing is related.
-void SsrPolicy::mark_out_of_place_sightings() {
-  for (std::size_t i = 0; i < goals_.clusters().size(); ++i) {
-    auto& c = goals_.cluster(i);
-    if (!c.abandoned) {
-      c.needs_close_look = options_.goal.close_look || sighting_context(c.position) < options_.context_threshold;
-    }
-  }
-}
-
-// The strongest relevance of a non-target semantic point within context_radius of `p`.
-double SsrPolicy::sighting_context(const Vec2& p) {
-  double strongest = 0;
-  semantic_.index().for_each_within(p, options_.context_radius, [&](std::size_t, const SemanticPoint& q, double) {
-    if (!goals_.matcher().matches(q.label)) strongest = std::max(strongest, q.relevance);
-  });
-  return strongest;
-}
-
-// A target sighting that is not confirmed yet (seen in fewer than k cycles, e.g. a glimpse through
-// a door): drive toward it so the camera looks again. It is checked before exploring when its
-// path distance is at most `max_distance`. Reaching it without confirmation abandons it (a false
-// detection); with `last_resort` an unreachable one is abandoned too.
-std::optional<Command> SsrPolicy::verify_sighting(const Vec2& robot, double max_distance, bool last_resort) {
-  if (!options_.verify_sightings) return std::nullopt;
-  const auto cand = goals_.candidate();
-  if (!cand) return std::nullopt;
-  const Vec2 goal = goals_.clusters()[*cand].position;
-  const bool arrived = distance(robot, goal) <= options_.goal.reach();
-  if (const auto cell = arrived ? std::nullopt : approach_cell(*grid_, field_, goal, options_.goal)) {
-    const auto d = field_.distance(*cell);
-    if (d && *d > max_distance) return std::nullopt;  // too far to check now
-    if (auto path = field_.path_to(*grid_, *cell)) {
-      ++stats_.counters["verify_plans"];
-      return follow(std::move(*path), grid_->to_world(*cell),
-                    "verify: " + goal_.category + " sighted " + std::to_string(goals_.clusters()[*cand].cycles) +
-                        "x at " + fmt_point(goal), "verify");
-    }
-  }
-  if (arrived || last_resort) {
-    goals_.cluster(*cand).abandoned = true;
-    ++stats_.counters["candidates_rejected"];
-  }
-  return std::nullopt;
-}
-
 Command SsrPolicy::plan(const Observation& obs) {
   ++stats_.counters["replans"];
   last_plan_time_ = obs.time;
@@ -469,45 +396,7 @@ Command SsrPolicy::plan(const Observation& obs) {
       return c;
     }
   }
-  // Before giving up: look again at any target sighting that was never confirmed.
-  if (auto v = verify_sighting(robot, std::numeric_limits<double>::infinity(), true)) return *v;
-  // Fallback: the nearest reachable frontier (the sampled sets can miss a narrow opening).
-  const auto frontier = field_.valid() ? field_.nearest_reached([&](const CellIndex& c) {
-    return grid_->is_frontier(c) && !blocked(grid_->to_world(c)) && distance(grid_->to_world(c), robot) > options_.viewpoint_reached;
-  }) : std::nullopt;
-  if (frontier) {
-    if (auto path = field_.path_to(*grid_, *frontier)) {
-      ++stats_.counters["frontier_fallbacks"];
-      return follow(std::move(*path), grid_->to_world(*frontier), "fallback: nearest frontier " +
-                    fmt_point(grid_->to_world(*frontier)), "explore", GoalKind::kFrontier);
-    }
-  }
-  // Frontiers left but none reachable: a narrow camera has not seen the floor around the robot, so
-  // turn in place (a waypoint square to the left, placed anew each cycle) before giving up, as the
-  // explorers do (look_around_turns, docs/baselines.md).
-  if (look_around_left_ > 0 && !grid_->frontier_cells().empty()) {
-    --look_around_left_;
-    ++stats_.counters["look_around_turns"];
-    const double left = obs.pose.yaw + 0.5 * M_PI;
-    mode_ = "look";
-    path_ = {robot + Vec2{std::cos(left), std::sin(left)}};
-    path_goal_.reset();
-    reason_ = "looking around: no reachable exploration target";
-    return {path_, false, reason_};
-  }
-  // Lidar exploration is complete but the target was not found: objects in rooms the lidar mapped
-  // from a distance may never have been in the camera's view, so look at those surfaces first.
-  if (!sweeping_ && options_.camera_sweep && options_.camera_coverage == "off") {
-    sweeping_ = true;
-    region_planner_.reset();  // region terms were computed without the surfaces
-    ++stats_.counters["camera_sweeps"];
-    return plan(obs);
-  }
-  mode_ = "done";
-  path_.clear();
-  path_goal_.reset();
-  reason_ = "exploration complete: no frontier or active region left";
-  return {{}, true, reason_};
+  return give_up_ladder(obs, robot);
 }
 
 namespace {

@@ -58,6 +58,8 @@ class SsrPolicy final : public Policy {
 
  private:
   Command plan(const Observation& obs);
+  /// plan()'s last resorts, in order (ssr_give_up.cpp).
+  Command give_up_ladder(const Observation& obs, const Vec2& robot);
   std::optional<Command> approach(const Vec2& robot);
   std::optional<Command> verify_sighting(const Vec2& robot, double max_distance, bool last_resort);
   bool blocked(const Vec2& p) const;
