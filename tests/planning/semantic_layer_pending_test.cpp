@@ -6,6 +6,7 @@
 
 #include "ssr/planning/baselines/semantic_scoring.hpp"
 #include "ssr/planning/ssr/semantic_layer.hpp"
+#include "ssr/reasoning/pending_relevance.hpp"
 #include "ssr/reasoning/reasoner.hpp"
 
 namespace ssr::planning {
@@ -38,6 +39,32 @@ class PendingReasoner final : public reasoning::Reasoner {
   std::optional<std::string> canonical_category(std::string_view) const override { return std::nullopt; }
   reasoning::ReasoningStats stats() const override { return {}; }
 };
+
+// The batch both of them send: fresh labels first, then the pending ones, in one call; an
+// answered label is asked no more.
+TEST(PendingRelevance, AsksFreshLabelsAndPendingOnesInOneBatchUntilAnswered) {
+  PendingReasoner reasoner;
+  reasoning::PendingRelevance pending;
+  EXPECT_TRUE(pending.ask(reasoner, "bed", {}).empty());  // nothing to ask: no call
+  EXPECT_TRUE(reasoner.asked.empty());
+  auto a = pending.ask(reasoner, "bed", {"pillow", "lamp"});
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_TRUE(a[0].fresh && a[0].pending);
+  EXPECT_EQ(a[0].score, kKbScore);
+  EXPECT_EQ(pending.labels(), (std::set<std::string>{"lamp", "pillow"}));
+  a = pending.ask(reasoner, "bed", {"sofa"});
+  ASSERT_EQ(reasoner.asked.back(), (std::vector<std::string>{"sofa", "lamp", "pillow"}));
+  EXPECT_TRUE(a[0].fresh);
+  EXPECT_FALSE(a[1].fresh);
+  reasoner.answered = true;
+  a = pending.ask(reasoner, "bed", {});
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_FALSE(a[0].pending);
+  EXPECT_EQ(a[0].score, kLlmScore);
+  EXPECT_TRUE(pending.labels().empty());
+  EXPECT_TRUE(pending.ask(reasoner, "bed", {}).empty());
+  EXPECT_EQ(reasoner.asked.size(), 3u);
+}
 
 Detection pillow_at(double x) { return Detection{"pillow", 0.1, {x, 1.0, 0.5}, 50}; }
 

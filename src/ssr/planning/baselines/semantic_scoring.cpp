@@ -66,22 +66,11 @@ void RelevanceCache::prepare(const std::vector<Detection>& detections) {
   for (const auto& d : detections) {
     if (!d.category.empty() && !scores_.count(d.category)) fresh.insert(d.category);
   }
-  if (fresh.empty() && pending_.empty()) return;
-  std::vector<std::string> labels(fresh.begin(), fresh.end());
-  labels.insert(labels.end(), pending_.begin(), pending_.end());
-  const auto scored = reasoner_->relevance_now(target_, labels);
   if (!fresh.empty()) {
     ++calls_;
     labels_ += static_cast<std::int64_t>(fresh.size());
   }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    scores_[labels[i]] = i < scored.size() ? scored[i].score : std::nullopt;
-    if (i < scored.size() && scored[i].pending) {
-      pending_.insert(labels[i]);
-    } else {
-      pending_.erase(labels[i]);
-    }
-  }
+  for (const auto& a : pending_.ask(*reasoner_, target_, {fresh.begin(), fresh.end()})) scores_[a.label] = a.score;
 }
 
 std::optional<double> RelevanceCache::relevance(const std::string& label) const {

@@ -17,6 +17,7 @@
 #include "ssr/core/geometry.hpp"
 #include "ssr/core/types.hpp"
 #include "ssr/mapping/semantic_cloud.hpp"
+#include "ssr/reasoning/pending_relevance.hpp"
 
 namespace ssr::reasoning {
 class Reasoner;
@@ -54,13 +55,13 @@ class RelevanceCache {
   std::int64_t reasoning_calls() const { return calls_; }
   std::int64_t labels_scored() const { return labels_; }
   /// Labels still scored by the kb because their LLM answer has not arrived.
-  const std::set<std::string>& pending() const { return pending_; }
+  const std::set<std::string>& pending() const { return pending_.labels(); }
 
  private:
   std::shared_ptr<reasoning::Reasoner> reasoner_;
   std::string target_;
   std::unordered_map<std::string, std::optional<double>> scores_;
-  std::set<std::string> pending_;
+  reasoning::PendingRelevance pending_;
   std::int64_t calls_ = 0;
   std::int64_t labels_ = 0;
 };

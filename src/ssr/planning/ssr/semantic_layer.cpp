@@ -27,36 +27,25 @@ void SemanticLayer::update(double time, const std::vector<Detection>& detections
   if (!enabled_) return;
   const mapping::BufferUpdate u = buffer_.update(time, detections);
   // Relevance of labels never seen in this episode and of those still pending, in one batch.
-  std::vector<std::string> ask;
+  std::vector<std::string> fresh;
   for (const auto& label : u.new_labels) {
-    if (!relevance_.count(label)) ask.push_back(label);
+    if (!relevance_.count(label)) fresh.push_back(label);
   }
-  const std::size_t fresh = ask.size();
-  stats_.cache_hits += static_cast<std::int64_t>(u.accepted) - static_cast<std::int64_t>(fresh);
-  ask.insert(ask.end(), pending_.begin(), pending_.end());
-  bool changed = fresh > 0;
-  if (!ask.empty()) {
-    const auto scored = reasoner_->relevance_now(target_, ask);
-    if (fresh > 0) {
-      ++stats_.reasoning_calls;
-      stats_.labels_scored += static_cast<std::int64_t>(fresh);
+  stats_.cache_hits += static_cast<std::int64_t>(u.accepted) - static_cast<std::int64_t>(fresh.size());
+  bool changed = !fresh.empty();
+  if (!fresh.empty()) {
+    ++stats_.reasoning_calls;
+    stats_.labels_scored += static_cast<std::int64_t>(fresh.size());
+  }
+  for (const auto& a : pending_.ask(*reasoner_, target_, fresh)) {
+    if (a.fresh) {
+      if (!a.score) ++stats_.meaningless;
+      if (a.pending) ++stats_.provisional;
+    } else if (!a.pending) {  // the LLM's answer arrived: it replaces the kb's score from now on
+      ++stats_.llm_answers_used;
+      if (relevance_[a.label] != a.score) changed = true;
     }
-    for (std::size_t i = 0; i < ask.size(); ++i) {
-      const std::optional<double> s = i < scored.size() ? scored[i].score : std::nullopt;
-      const bool pending = i < scored.size() && scored[i].pending;
-      if (i < fresh) {
-        if (!s) ++stats_.meaningless;
-        if (pending) {
-          pending_.insert(ask[i]);
-          ++stats_.provisional;
-        }
-      } else if (!pending) {  // the LLM's answer arrived: it replaces the kb's score from now on
-        pending_.erase(ask[i]);
-        ++stats_.llm_answers_used;
-        if (relevance_[ask[i]] != s) changed = true;
-      }
-      relevance_[ask[i]] = s;
-    }
+    relevance_[a.label] = a.score;
   }
   for (const auto& cell : u.changed_cells) {
     const auto best = buffer_.best(cell);

@@ -25,6 +25,7 @@
 #include "ssr/mapping/semantic_buffer.hpp"
 #include "ssr/mapping/semantic_cloud.hpp"
 #include "ssr/planning/ssr/semantic_index.hpp"
+#include "ssr/reasoning/pending_relevance.hpp"
 
 namespace ssr::reasoning {
 class Reasoner;
@@ -59,7 +60,7 @@ class SemanticLayer {
   const mapping::SemanticCloud& cloud() const { return cloud_; }
   const SemanticLayerStats& stats() const { return stats_; }
   /// Labels still scored by the kb because their LLM answer has not arrived.
-  const std::set<std::string>& pending() const { return pending_; }
+  const std::set<std::string>& pending() const { return pending_.labels(); }
   /// The relevance this episode uses for `label` (nullopt: meaningless or never seen).
   std::optional<double> relevance(const std::string& label) const;
   bool enabled() const { return enabled_; }
@@ -76,7 +77,7 @@ class SemanticLayer {
   mapping::SemanticBuffer buffer_;
   std::string target_;
   mapping::RelevanceMap relevance_;
-  std::set<std::string> pending_;  ///< ordered: the re-ask order is deterministic
+  reasoning::PendingRelevance pending_;
   std::map<CellKey, mapping::BufferedDetection> memory_;  ///< ordered: deterministic cloud order
   mapping::SemanticCloud cloud_;
   SemanticIndex index_;
