@@ -24,15 +24,8 @@ using testing::completion;
 using testing::LocalLlmServer;
 
 ReasoningOptions async_options(const std::string& url) {
-  ReasoningOptions o;
-  o.backend = "openai";
-  o.llm_url = url;
-  o.llm_model = "test-model";
-  o.connect_timeout_s = 0.5;
-  o.total_timeout_s = 30;  // far longer than any test waits: only a cancel or an answer ends a request
-  o.max_retries = 0;
-  o.retry_backoff_s = 0.01;
-  o.api_key_env = "SSR_TEST_NO_SUCH_KEY_VARIABLE";
+  // A total timeout far longer than any test waits: only a cancel or an answer ends a request.
+  ReasoningOptions o = testing::local_llm_options(url, 0.5, 30, 0);
   o.llm_mode = "async";
   return o;
 }

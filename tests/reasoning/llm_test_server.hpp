@@ -134,4 +134,20 @@ class FakeScorer final : public RelevanceScorer {
   }
 };
 
+/// Options of an openai backend on the local test server: no API key, the given timeouts and
+/// retries (a short retry backoff).
+inline ReasoningOptions local_llm_options(const std::string& url, double connect_timeout_s, double total_timeout_s,
+                                          int max_retries) {
+  ReasoningOptions o;
+  o.backend = "openai";
+  o.llm_url = url;
+  o.llm_model = "test-model";
+  o.connect_timeout_s = connect_timeout_s;
+  o.total_timeout_s = total_timeout_s;
+  o.max_retries = max_retries;
+  o.retry_backoff_s = 0.01;
+  o.api_key_env = "SSR_TEST_NO_SUCH_KEY_VARIABLE";
+  return o;
+}
+
 }  // namespace ssr::reasoning::testing

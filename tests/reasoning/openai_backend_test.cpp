@@ -47,18 +47,7 @@ class WarningCapture {
   std::shared_ptr<spdlog::logger> previous_;
 };
 
-ReasoningOptions fast_options(const std::string& url) {
-  ReasoningOptions o;
-  o.backend = "openai";
-  o.llm_url = url;
-  o.llm_model = "test-model";
-  o.connect_timeout_s = 0.3;
-  o.total_timeout_s = 0.5;
-  o.max_retries = 1;
-  o.retry_backoff_s = 0.01;
-  o.api_key_env = "SSR_TEST_NO_SUCH_KEY_VARIABLE";
-  return o;
-}
+ReasoningOptions fast_options(const std::string& url) { return testing::local_llm_options(url, 0.3, 0.5, 1); }
 
 OpenAiBackend make(const ReasoningOptions& o, std::vector<std::string> known = {}) {
   return make_openai_backend(o, std::make_shared<FakeParser>(std::move(known)), std::make_shared<FakeScorer>());

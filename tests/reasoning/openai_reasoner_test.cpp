@@ -14,17 +14,7 @@ using testing::CannedResponse;
 using testing::completion;
 using testing::LocalLlmServer;
 
-ReasoningOptions openai_options(const std::string& url) {
-  ReasoningOptions o;
-  o.backend = "openai";
-  o.llm_url = url;
-  o.llm_model = "test-model";
-  o.connect_timeout_s = 0.3;
-  o.total_timeout_s = 0.5;
-  o.max_retries = 0;
-  o.api_key_env = "SSR_TEST_NO_SUCH_KEY_VARIABLE";
-  return o;
-}
+ReasoningOptions openai_options(const std::string& url) { return testing::local_llm_options(url, 0.3, 0.5, 0); }
 
 TEST(OpenAiReasoner, LlmScoresGoThroughTheCacheAndMeaninglessLabelsNeverReachTheServer) {
   LocalLlmServer server([](const json&, int) {
