@@ -63,6 +63,11 @@ if(SSR_BUILD_SIM AND NOT CMAKE_CROSSCOMPILING)
   endforeach()
 endif()
 
+# scripts/house-bootstrap.py, the house-level interval of docs/evaluation-results.md (label python).
+add_test(NAME scripts.house_bootstrap
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/house_bootstrap_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.house_bootstrap PROPERTIES LABELS python TIMEOUT 60)
+
 # Real-scan formats: a Habitat dataset written by an independent Python script (stdlib + numpy)
 # evaluated end to end (docs/real-scans.md). Label python: it needs /usr/bin/python3 with numpy.
 if(SSR_BUILD_SIM)

@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
+"""Paired SPL differences with a bootstrap over houses as well as over episodes.
+
+`ssrzson report` resamples episodes. The five episodes of one generated house share its layout, so
+an interval over episodes can be too narrow; resampling whole houses (the episode id without its
+"-NN" suffix) shows whether it is. Pooling several result files (cat them) compares planners over
+all their houses. For each pair A:B, prints the mean of SPL(A) - SPL(B) over the episodes both ran
+and its 95 % percentile intervals for both resamplings.
+
+  /usr/bin/python3 scripts/house-bootstrap.py results/episodes.jsonl ssr:tare ssr:dwfe
+"""
+import argparse
+import collections
+import json
+import random
+import sys
+
+
+def fail(message):
+    print(f"error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def read_results(path):
+    spl = collections.defaultdict(dict)  # planner -> episode id -> SPL
+    try:
+        with open(path, encoding="utf-8") as lines:
+            for number, line in enumerate(lines, 1):
+                if not line.strip():
+                    continue
+                try:
+                    r = json.loads(line)
+                    spl[r["planner"]][r["episode_id"]] = float(r["spl"])
+                except (ValueError, KeyError, TypeError) as e:
+                    fail(f"{path}: line {number}: not a result line ({e})")
+    except OSError as e:
+        fail(f"{path}: {e.strerror}")
+    return spl
+
+
+def house_of(episode_id):
+    return episode_id.rsplit("-", 1)[0]
+
+
+def interval(means):
+    means.sort()
+    return means[int(0.025 * len(means))], means[int(0.975 * len(means)) - 1]
+
+
+def compare(spl, a, b, resamples, seed):
+    shared = sorted(set(spl[a]) & set(spl[b]))
+    if not shared:
+        fail(f"{a}:{b}: no episode that both ran")
+    diff = {e: spl[a][e] - spl[b][e] for e in shared}
+    by_house = collections.defaultdict(list)
+    for e in shared:
+        by_house[house_of(e)].append(diff[e])
+    houses = sorted(by_house)
+    rng = random.Random(seed)
+    over_houses, over_episodes = [], []
+    for _ in range(resamples):
+        picked = [v for _ in houses for v in by_house[houses[rng.randrange(len(houses))]]]
+        over_houses.append(sum(picked) / len(picked))
+        over_episodes.append(sum(diff[shared[rng.randrange(len(shared))]] for _ in shared) / len(shared))
+    mean = sum(diff.values()) / len(diff)
+    (h0, h1), (e0, e1) = interval(over_houses), interval(over_episodes)
+    print(f"{a} - {b}: dSPL {mean:+.3f}; houses [{h0:+.3f}, {h1:+.3f}]; episodes [{e0:+.3f}, {e1:+.3f}]"
+          f" ({len(shared)} episodes, {len(houses)} houses)")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("results", help="an episodes.jsonl written by `ssrzson eval`")
+    parser.add_argument("pairs", nargs="+", metavar="A:B", help="planners to compare, as written in the results")
+    parser.add_argument("--resamples", type=int, default=4000, help="bootstrap resamples (default 4000)")
+    parser.add_argument("--seed", type=int, default=1, help="bootstrap seed (default 1)")
+    args = parser.parse_args()
+    if args.resamples < 100:
+        fail("--resamples: must be at least 100")
+    spl = read_results(args.results)
+    for pair in args.pairs:
+        a, sep, b = pair.partition(":")
+        if not sep or not a or not b:
+            fail(f"{pair}: expected A:B")
+        for p in (a, b):
+            if p not in spl:
+                fail(f"{args.results}: no results of planner '{p}' (it has: {', '.join(sorted(spl))})")
+        compare(spl, a, b, args.resamples, args.seed)
+
+
+if __name__ == "__main__":
+    main()
