@@ -18,14 +18,13 @@ struct RayCells {
   std::uint32_t begin(int k) const { return k == 0 ? 0 : end[static_cast<std::size_t>(k - 1)]; }
 };
 
-// Casts the S_cov rays from v into `out`; ray k ends at v + reach[k] and counts at most
-// `max_cells_per_ray` cells. state(c) gives the occupancy state, covered(c) whether the camera has
-// already looked at a known cell. Counted ("unobserved"): unknown cells up to unknown_depth into
-// unknown space, and known cells the camera has not covered (a ray stops after an occupied cell).
-// A cell may be counted by several rays.
+// Casts the S_cov rays from v into `out`; ray k ends at v + reach[k]. state(c) gives the occupancy
+// state, covered(c) whether the camera has already looked at a known cell. Counted ("unobserved"):
+// unknown cells up to unknown_depth into unknown space, and known cells the camera has not covered
+// (a ray stops after an occupied cell). A cell may be counted by several rays.
 template <typename StateFn, typename CoveredFn>
 void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const ViewpointParams& params, double resolution,
-                        int max_cells_per_ray, StateFn&& state, CoveredFn&& covered, RayCells& out) {
+                        StateFn&& state, CoveredFn&& covered, RayCells& out) {
   // The parameters the walk reads, as locals: through the reference they would be re-read after
   // every store.
   struct {
@@ -33,17 +32,18 @@ void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const Vie
     double sensor_range, unknown_depth;
     CameraCoverageMode camera_mode;
   } const p{params.rays, params.sensor_range, params.unknown_depth, params.camera_mode};
-  const std::size_t capacity = static_cast<std::size_t>(p.rays) * static_cast<std::size_t>(max_cells_per_ray);
-  if (out.keys.size() < capacity) out.keys.resize(capacity);
   out.end.resize(static_cast<std::size_t>(p.rays));
-  // The walk is written out and stores through a raw pointer into room made beforehand: it runs for
-  // every cell of 120 rays of 120 viewpoints per replan, and with no call in the loop (a vector's
-  // growth) its state stays in registers.
-  std::uint64_t* const keys = out.keys.data();
   std::uint32_t n = 0;
   for (int k = 0; k < p.rays; ++k) {
     double unknown_start = -1.0;  // metres along the ray where unknown space began
-    for (mapping::SegmentWalk w(v, v + reach[static_cast<std::size_t>(k)], resolution);;) {
+    mapping::SegmentWalk w(v, v + reach[static_cast<std::size_t>(k)], resolution);
+    // Room for every cell of the walk is made before it: the walk runs for every cell of 120 rays
+    // of 120 viewpoints per replan, and with no call in the loop (a vector's growth) its state
+    // stays in registers.
+    const std::size_t most = n + static_cast<std::size_t>(w.cells_left());
+    if (out.keys.size() < most) out.keys.resize(most);
+    std::uint64_t* const keys = out.keys.data();
+    for (;;) {
       const CellIndex c{w.x, w.y};
       const mapping::CellState s = state(c);
       if (s == mapping::CellState::kUnknown) {
@@ -158,7 +158,7 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
                                                                        : mapping::CellState::kUnknown;
   RayCells rays;
   cast_coverage_rays(
-      centre, ray_reach_, params_, resolution_, max_cells_per_ray(), [&](const CellIndex&) { return world; },
+      centre, ray_reach_, params_, resolution_, [&](const CellIndex&) { return world; },
       [](const CellIndex&) { return false; }, rays);
   std::vector<std::uint64_t> cells;
   for (int k = 0; k < params_.rays; ++k) {
@@ -209,7 +209,7 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
   auto covered = [&](const CellIndex& c) { return camera == nullptr || camera->covered(c); };
   // Per-thread, so the buffer keeps its capacity from one evaluation to the next.
   thread_local RayCells rays;
-  cast_coverage_rays(v, ray_reach_, params_, resolution_, max_cells_per_ray(), state, covered, rays);
+  cast_coverage_rays(v, ray_reach_, params_, resolution_, state, covered, rays);
   if (all_around(params_)) {
     for (std::uint32_t i = 0; i < rays.end.back(); ++i) {
       if (fresh(rays.keys[i])) out.unknown_cells.push_back(rays.keys[i]);

@@ -117,8 +117,6 @@ class ViewpointEvaluator {
   double resolution_;
   int max_coverage_ = 1;
   int window_half_ = 1;  ///< cells from a viewpoint to the edge of what its rays can reach
-  /// A ray crosses at most |dx| + |dy| + 1 cells, each at most window_half_ - 1.
-  int max_cells_per_ray() const { return 2 * window_half_; }
   std::vector<Vec2> ray_reach_;  ///< ray k's end relative to the viewpoint (no trig per evaluation)
   std::vector<std::vector<int>> sector_rays_;  ///< per heading of kViewHeadings: the rays in its sector
 };
