@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "eval/two_rooms_episode.hpp"
 #include "ssr/core/error.hpp"
 #include "ssr/core/random.hpp"
 #include "ssr/eval/random_streams.hpp"
@@ -16,22 +17,9 @@
 namespace ssr::eval {
 namespace {
 
-const SceneTruth& two_rooms() {
-  static const SceneTruth truth(sim::load_scene(std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/two_rooms.json"));
-  return truth;
-}
+using test_episodes::two_rooms;
 
-Episode kitchen_to_sofa() {
-  Episode e;
-  e.id = "kitchen-to-sofa";
-  e.scene = "two_rooms.json";
-  e.start = {2.5, 1.2, 0.0};
-  e.goal_category = "sofa";
-  e.instruction = "sofa";
-  e.seed = 9;
-  e.geodesic_distance = two_rooms().goal_field("sofa")->distance(e.start.position());
-  return e;
-}
+Episode kitchen_to_sofa() { return test_episodes::kitchen_to_sofa("sofa"); }
 
 TEST(EpisodeSimulator, AnOutsideLoopGivesExactlyTheRunEpisodeResult) {
   const Episode e = kitchen_to_sofa();

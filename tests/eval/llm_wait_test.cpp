@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "eval/two_rooms_episode.hpp"
 #include "ssr/eval/result.hpp"
 #include "ssr/eval/runner.hpp"
 #include "ssr/eval/summary.hpp"
@@ -78,19 +79,10 @@ std::shared_ptr<reasoning::CachingReasoner> llm_reasoner(std::shared_ptr<reasoni
 }
 
 struct Fixture {
-  SceneTruth truth{sim::load_scene(std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/two_rooms.json")};
-  Episode episode;
+  const SceneTruth& truth = test_episodes::two_rooms();
+  Episode episode = test_episodes::kitchen_to_sofa("I want to find a couch");
   RunOptions options;
-  Fixture() {
-    episode.id = "kitchen-to-sofa";
-    episode.scene = "two_rooms.json";
-    episode.start = {2.5, 1.2, 0.0};
-    episode.goal_category = "sofa";
-    episode.instruction = "I want to find a couch";
-    episode.seed = 9;
-    episode.geodesic_distance = truth.goal_field("sofa")->distance(episode.start.position());
-    options.max_steps = 60;
-  }
+  Fixture() { options.max_steps = 60; }
   EpisodeRun run(const std::shared_ptr<reasoning::Reasoner>& reasoner) const {
     return run_episode(truth, episode, PlannerSpec{"ssr", YAML::Node(), reasoner, "ssr"}, options);
   }

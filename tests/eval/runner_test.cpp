@@ -9,6 +9,7 @@
 
 #include <filesystem>
 
+#include "eval/two_rooms_episode.hpp"
 #include "ssr/core/file_io.hpp"
 #include "ssr/eval/commands.hpp"
 #include "ssr/eval/episode_generator.hpp"
@@ -62,16 +63,8 @@ TEST(Runner, OracleSucceedsWithNearOptimalSplOnEveryEpisode) {
 }
 
 TEST(Runner, FrontierFindsTheSofaFromTheKitchen) {
-  const SceneTruth truth(sim::load_scene(fixture_path("two_rooms")));
-  Episode e;
-  e.id = "kitchen-to-sofa";
-  e.scene = "two_rooms.json";
-  e.start = {2.5, 1.2, 0.0};  // kitchen; the sofa is behind the wall with the doorway
-  e.goal_category = "sofa";
-  e.instruction = "I want to find a couch";
-  e.seed = 9;
-  e.geodesic_distance = truth.goal_field("sofa")->distance(e.start.position());
-  const auto run = run_episode(truth, e, spec("frontier"), RunOptions{});
+  const Episode e = test_episodes::kitchen_to_sofa("I want to find a couch");
+  const auto run = run_episode(test_episodes::two_rooms(), e, spec("frontier"), RunOptions{});
   EXPECT_TRUE(run.result.parse_ok);
   EXPECT_TRUE(run.result.metrics.success) << run.result.stop_reason;
   EXPECT_GT(run.result.metrics.spl, 0.2);
