@@ -114,9 +114,7 @@ class OccupancyGrid {
     return c.x >= min_.x && c.x <= max_.x && c.y >= min_.y && c.y <= max_.y;
   }
   /// kUnknown outside the grid.
-  CellState state(const CellIndex& c) const {
-    return contains(c) ? cells_[offset(c)] : CellState::kUnknown;
-  }
+  CellState state(const CellIndex& c) const { return state_view().state(c); }
   /// A copy of what state() reads, for hot loops: the compiler can keep a local copy in registers,
   /// while a grid reached through a reference must be re-read after every store in the loop.
   struct StateView {

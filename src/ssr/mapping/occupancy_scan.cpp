@@ -34,7 +34,8 @@ namespace ssr::mapping {
 
 namespace {
 
-enum ScanFlag : std::uint8_t { kHit = 1, kMiss = 2, kContradict = 4 };
+// A touched cell without either flag was only crossed (missed) by this scan.
+enum ScanFlag : std::uint8_t { kHit = 1, kContradict = 4 };
 constexpr int kHeightLevels = 255;  // hit heights are stored in one byte across the band
 
 }  // namespace
@@ -73,7 +74,6 @@ void OccupancyGrid::touch_miss(std::size_t off, double z_lo, double z_hi, bool m
   }
   std::uint8_t& flags = scan_flags_[off];
   if (flags & (kHit | kContradict)) return;
-  flags |= kMiss;
   if (cells_[off] != CellState::kOccupied) {
     settled_stamp_[off] = scan_id_;
     return;
