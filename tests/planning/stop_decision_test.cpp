@@ -224,14 +224,31 @@ TEST(StopDecision, TheWatchdogMarksAVirtualObstacleAhead) {
   mapping::OccupancyGrid grid;
   grid.mark_free_disc({0, 0}, 2.0);
   const std::vector<Vec2> path{{1, 0}};
-  for (int i = 0; i < 4; ++i) EXPECT_FALSE(w.update({0, 0}, path, grid, 0.18, 5, 0.3));
-  EXPECT_TRUE(w.update({0.05, 0}, path, grid, 0.18, 5, 0.3));
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(w.update({0, 0, 0}, path, grid, 0.18, 5, 0.3));
+  EXPECT_TRUE(w.update({0.05, 0, 0.1}, path, grid, 0.18, 5, 0.3));
   // 0.18 + 1.5 · 0.1 = 0.33 m ahead.
   EXPECT_EQ(grid.state(grid.to_index({0.38, 0})), mapping::CellState::kOccupied);
   EXPECT_EQ(grid.state(grid.to_index({-0.3, 0})), mapping::CellState::kFree);
   // Without a path standing still is waiting, not being stuck.
   StuckWatchdog idle;
-  for (int i = 0; i < 6; ++i) EXPECT_FALSE(idle.update({0, 0}, {}, grid, 0.18, 5, 0.3));
+  for (int i = 0; i < 6; ++i) EXPECT_FALSE(idle.update({0, 0, 0}, {}, grid, 0.18, 5, 0.3));
+}
+
+TEST(StopDecision, TurningInPlaceIsNotBeingStuck) {
+  // A discrete robot turning 30 deg per step toward a heading or looking around stands still
+  // with a path for many cycles; a virtual obstacle then would close the doorway it faces.
+  mapping::OccupancyGrid grid;
+  grid.mark_free_disc({0, 0}, 2.0);
+  const std::vector<Vec2> path{{1, 0}};
+  StuckWatchdog turning;
+  for (int i = 0; i < 12; ++i) EXPECT_FALSE(turning.update({0, 0, i * M_PI / 6}, path, grid, 0.18, 5, 0.3));
+  EXPECT_EQ(grid.state(grid.to_index({0.38, 0})), mapping::CellState::kFree);
+  // 4 deg per cycle (a blocked robot's jitter, 16 deg over the window) is turning; 3 deg (12) is not.
+  StuckWatchdog jitter;
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(jitter.update({0, 0, (i % 2) * 4 * M_PI / 180}, path, grid, 0.18, 5, 0.3));
+  StuckWatchdog blocked;
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(blocked.update({0, 0, (i % 2) * 3 * M_PI / 180}, path, grid, 0.18, 5, 0.3));
+  EXPECT_TRUE(blocked.update({0, 0, 0}, path, grid, 0.18, 5, 0.3));
 }
 
 TEST(StopDecision, BadOptionsAreRefused) {

@@ -58,14 +58,18 @@ StopOptions read_stop_options(ConfigReader& reader) {
   return o;
 }
 
-bool StuckWatchdog::update(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
+bool StuckWatchdog::update(const Pose2& pose, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
                            double robot_radius, int cycles, double min_distance) {
-  recent_.push_back(robot);
+  recent_.push_back(pose);
   if (static_cast<int>(recent_.size()) > cycles) recent_.erase(recent_.begin());
   if (static_cast<int>(recent_.size()) < cycles || path.empty()) return false;
+  double turned = 0.0;
+  for (std::size_t i = 1; i < recent_.size(); ++i) turned += std::abs(wrap_angle(recent_[i].yaw - recent_[i - 1].yaw));
+  if (turned > kTurnIsProgress) return false;
   for (const auto& p : recent_) {
-    if (distance(p, recent_.front()) > min_distance) return false;
+    if (distance(p.position(), recent_.front().position()) > min_distance) return false;
   }
+  const Vec2 robot = pose.position();
   const double res = grid.resolution();
   for (const auto& w : path) {
     const double d = distance(w, robot);
@@ -221,9 +225,9 @@ std::optional<Command> StopDecision::arrived(const Vec2& robot) {
   return std::nullopt;
 }
 
-bool StopDecision::stuck(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
+bool StopDecision::stuck(const Pose2& pose, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
                          double robot_radius) {
-  const bool s = watchdog_.update(robot, path, grid, robot_radius, options_.stuck_cycles, options_.stuck_distance);
+  const bool s = watchdog_.update(pose, path, grid, robot_radius, options_.stuck_cycles, options_.stuck_distance);
   if (s) ++counters_["stuck_events"];
   return s;
 }

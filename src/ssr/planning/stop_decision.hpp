@@ -16,6 +16,7 @@
 // when new evidence lifts its log-odds reconsider_margin above where it was rejected); between:
 // doubtful, worth a verification view (a cell within close_look_distance, from a viewing
 // direction not seen yet, in line of sight), after which the candidate is trusted or rejected.
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -63,15 +64,19 @@ StopOptions read_stop_options(ConfigReader& reader);
 /// The one progress watchdog: the robot stayed within `distance` for `cycles` cycles although it
 /// had a path, so something the map does not show (a chair leg below the obstacle band, glass)
 /// blocks it. Then a small virtual obstacle is marked where the path leaves the robot, so the
-/// next plan goes around it.
+/// next plan goes around it. A robot that turned meanwhile was not blocked: it was turning to its
+/// path, to a viewpoint's heading or looking around (a discrete robot turns 30 deg per step in
+/// place), and an obstacle marked then closes doorways that are open.
 class StuckWatchdog {
  public:
+  /// Turning more than this over the window is progress [rad].
+  static constexpr double kTurnIsProgress = 15.0 * M_PI / 180.0;
   void reset() { recent_.clear(); }
-  bool update(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
+  bool update(const Pose2& pose, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
               double robot_radius, int cycles, double distance);
 
  private:
-  std::vector<Vec2> recent_;
+  std::vector<Pose2> recent_;
 };
 
 class StopDecision {
@@ -81,7 +86,7 @@ class StopDecision {
   void reset(const Goal& goal);
   void observe(const Observation& obs, const mapping::OccupancyGrid& grid);
   std::optional<Command> arrived(const Vec2& robot);
-  bool stuck(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid, double robot_radius);
+  bool stuck(const Pose2& pose, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid, double robot_radius);
   std::optional<Command> take_over(const Pose2& pose, const mapping::OccupancyGrid& grid,
                                    const mapping::DistanceField& field);
   std::optional<Command> last_resort(const Pose2& pose, const mapping::OccupancyGrid& grid,

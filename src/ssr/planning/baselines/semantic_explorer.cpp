@@ -211,7 +211,7 @@ Command SemanticExplorer::step(const Observation& obs) {
   if (auto c = stop_.arrived(robot)) return take(*c);
 
   const auto t2 = std::chrono::steady_clock::now();
-  const bool stuck = stop_.stuck(robot, path_, *grid_, options_.explorer.occupancy.robot_radius);
+  const bool stuck = stop_.stuck(obs.pose, path_, *grid_, options_.explorer.occupancy.robot_radius);
   mapping::DistanceFieldOptions df;
   df.max_distance = options_.explorer.search_distance;
   field_.compute(*grid_, robot, df);

@@ -174,7 +174,7 @@ Command SsrPolicy::step(const Observation& obs) {
 
   if (auto c = stop_.arrived(robot)) return take(*c);
   track_progress(robot);
-  if (stop_.stuck(robot, path_, *grid_, options_.occupancy.robot_radius)) {
+  if (stop_.stuck(obs.pose, path_, *grid_, options_.occupancy.robot_radius)) {
     // Give up the goal too; the watchdog put a virtual obstacle where the path left the robot.
     if (path_goal_) visited_goals_.push_back(*path_goal_);
     path_.clear();
