@@ -119,6 +119,7 @@ budget_min_belief: 0.3       # ... (and at the end of the ladder) if it is at le
 stuck_cycles: 20             # no stuck_distance of motion with a path for this long: virtual obstacle, goal given up
 stuck_distance: 0.3          # [m]
 look_around_turns: 12        # frontiers left but none reachable: turn in place this many cycles first
+squeeze_through_gaps: true   # ... then go to the nearest frontier that the bare robot radius (no inflation_margin) reaches, before giving up
 
 # --- the planner's occupancy map ---
 occupancy:

@@ -10,7 +10,7 @@ namespace ssr::planning::ssr_planner {
 namespace {
 
 // Flat keys of SsrOptions; update with the struct (the test then checks configs/ssr.yaml lists them).
-constexpr std::size_t kSsrKeyCount = 91;
+constexpr std::size_t kSsrKeyCount = 92;
 
 std::string load_error(const std::string& yaml) {
   try {
@@ -132,6 +132,7 @@ TEST(SsrOptions, ShippedConfigEqualsTheDefaults) {
   EXPECT_EQ(o.focus_target_region, d.focus_target_region);
   EXPECT_EQ(o.camera_sweep, d.camera_sweep);
   EXPECT_EQ(o.stop.look_around_turns, d.stop.look_around_turns);
+  EXPECT_EQ(o.stop.squeeze_through_gaps, d.stop.squeeze_through_gaps);
   EXPECT_EQ(o.occupancy.robot_radius, d.occupancy.robot_radius);
   EXPECT_EQ(o.occupancy.inflation_margin, d.occupancy.inflation_margin);
   EXPECT_EQ(o.occupancy.hit_evidence, d.occupancy.hit_evidence);

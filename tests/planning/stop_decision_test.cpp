@@ -224,31 +224,41 @@ TEST(StopDecision, TheWatchdogMarksAVirtualObstacleAhead) {
   mapping::OccupancyGrid grid;
   grid.mark_free_disc({0, 0}, 2.0);
   const std::vector<Vec2> path{{1, 0}};
-  for (int i = 0; i < 4; ++i) EXPECT_FALSE(w.update({0, 0, 0}, path, grid, 0.18, 5, 0.3));
-  EXPECT_TRUE(w.update({0.05, 0, 0.1}, path, grid, 0.18, 5, 0.3));
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(w.update({0, 0}, path, grid, 0.18, 5, 0.3));
+  EXPECT_TRUE(w.update({0.05, 0}, path, grid, 0.18, 5, 0.3));
   // 0.18 + 1.5 · 0.1 = 0.33 m ahead.
   EXPECT_EQ(grid.state(grid.to_index({0.38, 0})), mapping::CellState::kOccupied);
   EXPECT_EQ(grid.state(grid.to_index({-0.3, 0})), mapping::CellState::kFree);
   // Without a path standing still is waiting, not being stuck.
   StuckWatchdog idle;
-  for (int i = 0; i < 6; ++i) EXPECT_FALSE(idle.update({0, 0, 0}, {}, grid, 0.18, 5, 0.3));
+  for (int i = 0; i < 6; ++i) EXPECT_FALSE(idle.update({0, 0}, {}, grid, 0.18, 5, 0.3));
+  // A cycle without a path in between (a goal reached and planned anew) still counts: an
+  // approach that replans every cycle against an unseen obstacle is stuck.
+  StuckWatchdog replanning;
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(replanning.update({0, 0}, i % 2 ? path : std::vector<Vec2>{}, grid, 0.18, 5, 0.3));
+  EXPECT_TRUE(replanning.update({0, 0}, path, grid, 0.18, 5, 0.3));
 }
 
-TEST(StopDecision, TurningInPlaceIsNotBeingStuck) {
-  // A discrete robot turning 30 deg per step toward a heading or looking around stands still
-  // with a path for many cycles; a virtual obstacle then would close the doorway it faces.
+TEST(StopDecision, LookingAroundIsNotBeingStuck) {
+  // The look-around's waypoint is a path the robot turns toward and never drives to: 25 turns
+  // in place are no 5 stuck cycles.
+  StopOptions o;
+  o.look_around_turns = 25;
+  o.stuck_cycles = 5;
+  StopDecision s(o, nullptr, {}, {});
+  s.reset(Goal{"chair", "find a chair"});
   mapping::OccupancyGrid grid;
   grid.mark_free_disc({0, 0}, 2.0);
-  const std::vector<Vec2> path{{1, 0}};
-  StuckWatchdog turning;
-  for (int i = 0; i < 12; ++i) EXPECT_FALSE(turning.update({0, 0, i * M_PI / 6}, path, grid, 0.18, 5, 0.3));
+  mapping::DistanceField field;
+  ASSERT_TRUE(field.compute(grid, {0, 0}));
+  for (int i = 0; i < 30; ++i) {
+    const auto look = s.last_resort({0, 0, 0.5 * i}, grid, field, true);
+    ASSERT_TRUE(look.has_value() || i >= s.options().look_around_turns);
+    if (!look) break;
+    EXPECT_EQ(s.mode(), "look");
+    EXPECT_FALSE(s.stuck({0, 0}, look->path, grid, 0.18));
+  }
   EXPECT_EQ(grid.state(grid.to_index({0.38, 0})), mapping::CellState::kFree);
-  // 4 deg per cycle (a blocked robot's jitter, 16 deg over the window) is turning; 3 deg (12) is not.
-  StuckWatchdog jitter;
-  for (int i = 0; i < 5; ++i) EXPECT_FALSE(jitter.update({0, 0, (i % 2) * 4 * M_PI / 180}, path, grid, 0.18, 5, 0.3));
-  StuckWatchdog blocked;
-  for (int i = 0; i < 4; ++i) EXPECT_FALSE(blocked.update({0, 0, (i % 2) * 3 * M_PI / 180}, path, grid, 0.18, 5, 0.3));
-  EXPECT_TRUE(blocked.update({0, 0, 0}, path, grid, 0.18, 5, 0.3));
 }
 
 TEST(StopDecision, BadOptionsAreRefused) {

@@ -27,8 +27,26 @@ bool DistanceFieldOptions::is_valid(std::string* error) const {
   }
   if (!(snap_radius >= 0.0 && snap_radius <= 5.0))
     return bad("snap_radius must be in [0, 5] m, got " + std::to_string(snap_radius));
+  if (!(squeeze_clearance >= 0.0 && squeeze_clearance <= 2.0))
+    return bad("squeeze_clearance must be in [0, 2] m, got " + std::to_string(squeeze_clearance));
   return true;
 }
+
+namespace {
+// Known free with no occupied cell centre within `clearance`.
+bool clear_within(const OccupancyGrid& grid, const CellIndex& c, double clearance) {
+  if (grid.state(c) != CellState::kFree) return false;
+  const double res = grid.resolution();
+  const int reach = static_cast<int>(std::floor(clearance / res));
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      if ((dx * dx + dy * dy) * res * res > clearance * clearance) continue;
+      if (grid.state({c.x + dx, c.y + dy}) == CellState::kOccupied) return false;
+    }
+  }
+  return true;
+}
+}  // namespace
 
 bool DistanceField::in_window(const CellIndex& c) const {
   return c.x > win_min_.x && c.x < win_min_.x + win_w_ - 1 && c.y > win_min_.y &&
@@ -78,7 +96,10 @@ bool DistanceField::compute(const OccupancyGrid& grid, const Vec2& source,
   for (int y = lo.y; y <= hi.y; ++y) {
     std::size_t off = local({lo.x, y});
     for (int x = lo.x; x <= hi.x; ++x, ++off)
-      passable_[off] = is_passable(grid, {x, y}, unknown_ok_) ? 1 : 0;
+      passable_[off] = is_passable(grid, {x, y}, unknown_ok_) ||
+                               (options.squeeze_clearance > 0 && clear_within(grid, {x, y}, options.squeeze_clearance))
+                           ? 1
+                           : 0;
   }
 
   // Local offsets of the 8 moves and of the two cells a diagonal passes between.

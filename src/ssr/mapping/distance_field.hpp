@@ -27,6 +27,10 @@ struct DistanceFieldOptions {
   bool unknown_is_traversable = false;  ///< as in PathOptions
   double snap_radius =
       0.5;  ///< as in PathOptions: a blocked source moves to the nearest enterable cell
+  /// > 0: also pass known free cells that the inflation blocks but that have no occupied cell
+  /// centre within this distance (the robot's bare radius, without the inflation margin). A last
+  /// resort through a gap the margin closes; 0 = the grid's inflation only.
+  double squeeze_clearance = 0.0;
   bool is_valid(std::string* error) const;
 };
 

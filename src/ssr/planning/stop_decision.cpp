@@ -53,23 +53,20 @@ StopOptions read_stop_options(ConfigReader& reader) {
   reader.get("stuck_cycles", o.stuck_cycles);
   reader.get("stuck_distance", o.stuck_distance);
   reader.get("look_around_turns", o.look_around_turns);
+  reader.get("squeeze_through_gaps", o.squeeze_through_gaps);
   std::string error;
   if (!o.is_valid(&error)) throw Error(reader.source() + ": " + error);
   return o;
 }
 
-bool StuckWatchdog::update(const Pose2& pose, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
+bool StuckWatchdog::update(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
                            double robot_radius, int cycles, double min_distance) {
-  recent_.push_back(pose);
+  recent_.push_back(robot);
   if (static_cast<int>(recent_.size()) > cycles) recent_.erase(recent_.begin());
   if (static_cast<int>(recent_.size()) < cycles || path.empty()) return false;
-  double turned = 0.0;
-  for (std::size_t i = 1; i < recent_.size(); ++i) turned += std::abs(wrap_angle(recent_[i].yaw - recent_[i - 1].yaw));
-  if (turned > kTurnIsProgress) return false;
   for (const auto& p : recent_) {
-    if (distance(p.position(), recent_.front().position()) > min_distance) return false;
+    if (distance(p, recent_.front()) > min_distance) return false;
   }
-  const Vec2 robot = pose.position();
   const double res = grid.resolution();
   for (const auto& w : path) {
     const double d = distance(w, robot);
@@ -103,6 +100,7 @@ void StopDecision::reset(const Goal& goal) {
   goal_ = goal;
   evidence_.reset(goal.category);
   watchdog_.reset();
+  squeeze_.reset();
   cycle_ = 0;
   time_ = first_time_ = 0;
   travelled_ = 0;
@@ -225,9 +223,13 @@ std::optional<Command> StopDecision::arrived(const Vec2& robot) {
   return std::nullopt;
 }
 
-bool StopDecision::stuck(const Pose2& pose, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
+bool StopDecision::stuck(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
                          double robot_radius) {
-  const bool s = watchdog_.update(pose, path, grid, robot_radius, options_.stuck_cycles, options_.stuck_distance);
+  if (mode_ == "look") {  // the last command turned the robot in place
+    turned_in_place();
+    return false;
+  }
+  const bool s = watchdog_.update(robot, path, grid, robot_radius, options_.stuck_cycles, options_.stuck_distance);
   if (s) ++counters_["stuck_events"];
   return s;
 }
@@ -302,6 +304,18 @@ std::optional<Command> StopDecision::last_resort(const Pose2& pose, const mappin
                    "looking around: no reachable exploration target", "look");
   }
   return std::nullopt;
+}
+
+std::optional<Command> StopDecision::squeeze(const Pose2& pose, const mapping::OccupancyGrid& grid,
+                                             bool frontiers_left) {
+  if (!frontiers_left || !options_.squeeze_through_gaps) return std::nullopt;
+  auto s = squeeze_.next(pose.position(), grid);
+  if (!s) return std::nullopt;
+  ++counters_["squeeze_plans"];
+  char why[120];
+  std::snprintf(why, sizeof why, "squeeze: frontier (%.1f, %.1f) through a gap only the bare robot radius fits",
+                s->target.x, s->target.y);
+  return command(std::move(s->path), why, "squeeze");
 }
 
 Command StopDecision::final_command(const Pose2& pose, const mapping::OccupancyGrid& grid,

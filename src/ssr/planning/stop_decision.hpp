@@ -16,7 +16,6 @@
 // when new evidence lifts its log-odds reconsider_margin above where it was rejected); between:
 // doubtful, worth a verification view (a cell within close_look_distance, from a viewing
 // direction not seen yet, in line of sight), after which the candidate is trusted or rejected.
-#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -28,6 +27,7 @@
 #include "ssr/core/types.hpp"
 #include "ssr/mapping/distance_field.hpp"
 #include "ssr/mapping/occupancy_grid.hpp"
+#include "ssr/planning/gap_squeeze.hpp"
 #include "ssr/planning/goal_rule.hpp"
 #include "ssr/planning/policy.hpp"
 #include "ssr/planning/snapshot.hpp"
@@ -54,6 +54,7 @@ struct StopOptions {
   int stuck_cycles = 20;            ///< no stuck_distance of motion with a path for this long: stuck
   double stuck_distance = 0.3;      ///< m
   int look_around_turns = 12;       ///< frontiers left, none reachable: turn this many cycles first
+  bool squeeze_through_gaps = true;  ///< before giving up: the nearest frontier with the bare robot radius
   bool is_valid(std::string* error) const;
 };
 
@@ -64,19 +65,17 @@ StopOptions read_stop_options(ConfigReader& reader);
 /// The one progress watchdog: the robot stayed within `distance` for `cycles` cycles although it
 /// had a path, so something the map does not show (a chair leg below the obstacle band, glass)
 /// blocks it. Then a small virtual obstacle is marked where the path leaves the robot, so the
-/// next plan goes around it. A robot that turned meanwhile was not blocked: it was turning to its
-/// path, to a viewpoint's heading or looking around (a discrete robot turns 30 deg per step in
-/// place), and an obstacle marked then closes doorways that are open.
+/// next plan goes around it. A command to turn in place (the look-around, a viewpoint's heading,
+/// a planner's spin) restarts the window (StopDecision::turned_in_place): a discrete robot turns
+/// 30 deg per step without moving, and an obstacle marked then closes doorways that are open.
 class StuckWatchdog {
  public:
-  /// Turning more than this over the window is progress [rad].
-  static constexpr double kTurnIsProgress = 15.0 * M_PI / 180.0;
   void reset() { recent_.clear(); }
-  bool update(const Pose2& pose, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
+  bool update(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
               double robot_radius, int cycles, double distance);
 
  private:
-  std::vector<Pose2> recent_;
+  std::vector<Vec2> recent_;
 };
 
 class StopDecision {
@@ -86,22 +85,29 @@ class StopDecision {
   void reset(const Goal& goal);
   void observe(const Observation& obs, const mapping::OccupancyGrid& grid);
   std::optional<Command> arrived(const Vec2& robot);
-  bool stuck(const Pose2& pose, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid, double robot_radius);
+  bool stuck(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid, double robot_radius);
   std::optional<Command> take_over(const Pose2& pose, const mapping::OccupancyGrid& grid,
                                    const mapping::DistanceField& field);
   std::optional<Command> last_resort(const Pose2& pose, const mapping::OccupancyGrid& grid,
                                      const mapping::DistanceField& field, bool frontiers_left);
+  /// After the last resorts and the camera sweep, with frontiers left: the nearest frontier the
+  /// bare robot radius reaches (GapSqueeze), if squeeze_through_gaps.
+  std::optional<Command> squeeze(const Pose2& pose, const mapping::OccupancyGrid& grid, bool frontiers_left);
   /// The end of the ladder: the best-supported candidate (approach; stop when there), else a
   /// give-up stop whose reason is `why`.
   Command final_command(const Pose2& pose, const mapping::OccupancyGrid& grid,
                         const mapping::DistanceField& field, const std::string& why);
+  /// The planner told the robot to turn in place: not being stuck (StuckWatchdog).
+  void turned_in_place() { watchdog_.reset(); }
   /// The planner has somewhere to go again: the next dead end may look around again.
   void keep_looking() { look_around_left_ = options_.look_around_turns; }
 
   const StopOptions& options() const { return options_; }
   const TargetEvidence& evidence() const { return evidence_; }
   /// What the last command was for: "approach", "verify", "inspect", "budget", "last_candidate",
-  /// "look", "done"; "" when the planner explores.
+  /// "look", "squeeze", "done"; "" when the planner explores. "look" and "squeeze" are the
+  /// ladder's: a planner follows them without treating them as its own goal (which would re-arm
+  /// the look-around).
   const std::string& mode() const { return mode_; }
   /// The candidate the last command went for, if any (snapshots).
   std::optional<Vec2> target() const;
@@ -137,6 +143,7 @@ class StopDecision {
   EpisodeBudget budget_;
   TargetEvidence evidence_;
   StuckWatchdog watchdog_;
+  GapSqueeze squeeze_;
   Goal goal_;
   int cycle_ = 0;
   double time_ = 0, first_time_ = 0;

@@ -73,7 +73,7 @@ Command RandomWalkPolicy::step(const Observation& obs) {
     return c;
   };
   if (auto c = stop_.arrived(robot)) return take(*c);
-  const bool stuck = stop_.stuck(obs.pose, path_, *grid_, ex.occupancy.robot_radius);
+  const bool stuck = stop_.stuck(robot, path_, *grid_, ex.occupancy.robot_radius);
   mapping::DistanceFieldOptions df;
   df.max_distance = ex.search_distance;
   field_.compute(*grid_, robot, df);

@@ -211,7 +211,7 @@ Command SemanticExplorer::step(const Observation& obs) {
   if (auto c = stop_.arrived(robot)) return take(*c);
 
   const auto t2 = std::chrono::steady_clock::now();
-  const bool stuck = stop_.stuck(obs.pose, path_, *grid_, options_.explorer.occupancy.robot_radius);
+  const bool stuck = stop_.stuck(robot, path_, *grid_, options_.explorer.occupancy.robot_radius);
   mapping::DistanceFieldOptions df;
   df.max_distance = options_.explorer.search_distance;
   field_.compute(*grid_, robot, df);
@@ -241,6 +241,8 @@ Command SemanticExplorer::step(const Observation& obs) {
     std::string reason;
     if (const auto heading = turn_before_choosing(obs.pose, reason)) {
       target_.reset();
+      path_.clear();
+      stop_.turned_in_place();
       mode_ = "look";
       add_ms("explore", ms_since(t3));
       Command turn{{}, false, reason};
@@ -276,6 +278,7 @@ Command SemanticExplorer::step(const Observation& obs) {
 
   if (!target_ || !path) {
     target_.reset();
+    if (auto c = stop_.squeeze(obs.pose, *grid_, !frontiers_.empty())) return take(*c);
     return take(stop_.final_command(obs.pose, *grid_, field_,
                                     frontiers_.empty() ? "explored: no frontier left" : "no reachable exploration target"));
   }

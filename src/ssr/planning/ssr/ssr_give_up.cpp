@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // SsrPolicy's end of the stop decision's ladder: when neither a local tour nor a target region
 // gives it somewhere to go, the nearest reachable frontier (where ssr explores), then the stop
-// decision's last resorts (verify a doubtful candidate, look around), the camera sweep, and the
-// stop decision's final command (the best-supported candidate, or give up).
+// decision's last resorts (verify a doubtful candidate, look around), the camera sweep, the
+// squeeze through a gap the inflation closes, and the stop decision's final command (the
+// best-supported candidate, or give up).
 #include <cmath>
 
 #include "ssr/planning/ssr/format_point.hpp"
@@ -13,8 +14,8 @@ namespace ssr::planning::ssr_planner {
 Command SsrPolicy::take(Command command) {
   mode_ = stop_.mode().empty() ? "stop" : stop_.mode();
   reason_ = command.reason;
-  if (command.stop || command.path.empty() || mode_ == "look") {
-    path_ = command.path;  // a look-around waypoint is no goal: it must not re-arm the look-around
+  if (command.stop || command.path.empty() || mode_ == "look" || mode_ == "squeeze") {
+    path_ = command.path;  // the ladder's look-around and squeeze are no goals: they must not re-arm the look-around
     path_goal_.reset();
     return command;
   }
@@ -45,6 +46,7 @@ Command SsrPolicy::give_up_ladder(const Observation& obs, const Vec2& robot) {
     ++stats_.counters["camera_sweeps"];
     return plan(obs);
   }
+  if (auto c = stop_.squeeze(obs.pose, *grid_, !grid_->frontier_cells().empty())) return take(*c);
   return take(stop_.final_command(obs.pose, *grid_, field_, "exploration complete: no frontier or active region left"));
 }
 

@@ -174,7 +174,7 @@ Command SsrPolicy::step(const Observation& obs) {
 
   if (auto c = stop_.arrived(robot)) return take(*c);
   track_progress(robot);
-  if (stop_.stuck(obs.pose, path_, *grid_, options_.occupancy.robot_radius)) {
+  if (stop_.stuck(robot, path_, *grid_, options_.occupancy.robot_radius)) {
     // Give up the goal too; the watchdog put a virtual obstacle where the path left the robot.
     if (path_goal_) visited_goals_.push_back(*path_goal_);
     path_.clear();
@@ -202,6 +202,7 @@ std::optional<Command> SsrPolicy::face_viewpoint_heading(const Pose2& pose) {
     return std::nullopt;
   }
   ++stats_.counters["heading_turns"];
+  stop_.turned_in_place();
   char why[64];
   std::snprintf(why, sizeof why, "face the viewpoint's heading %.0f deg", *facing_ * 180 / M_PI);
   return Command{.reason = why, .heading = facing_};

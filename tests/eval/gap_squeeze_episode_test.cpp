@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: Apache-2.0
+// The squeeze end to end (planning/gap_squeeze.hpp): on this tuning start (house 706, episode 01
+// of the `tune` split) the only way out of the bedroom passes about 0.5 m between the bed and a bin.
+// The planner's map, 0.1 m cells inflated by 0.18 + 0.05 m, closes it; the robot, 0.36 m wide,
+// fits. Without the squeeze `tare` and `frontier` called the house explored after 42 and 47
+// steps.
+#include <gtest/gtest.h>
+
+#include "ssr/eval/preset.hpp"
+#include "ssr/eval/runner.hpp"
+#include "ssr/sim/house_generator.hpp"
+
+namespace ssr::eval {
+namespace {
+
+EpisodeRun run_start(const std::string& planner, bool squeeze) {
+  const auto options = preset_run_options(load_preset("habitat"), {});
+  sim::HouseGeneratorOptions medium;
+  medium.size = sim::HouseSize::medium;
+  const SceneTruth truth(sim::generate_house(706, medium), truth_options(options));
+  Episode e;
+  e.id = "house_medium_0706-01";
+  e.scene = "house_medium_0706.json";
+  e.goal_category = "chair";
+  e.instruction = "Someone might need a chair";
+  e.start = {2.675, 6.975, -1.5164283450156573};
+  e.seed = 405045807447447072ull;
+  e.geodesic_distance = truth.goal_field("chair")->distance(e.start.position());
+  YAML::Node config;
+  config["squeeze_through_gaps"] = squeeze;
+  static auto reasoner = reasoning::make_reasoner();
+  return run_episode(truth, e, PlannerSpec{planner, config, reasoner, planner}, options);
+}
+
+void expect_squeezes_instead_of(const std::string& planner, const std::string& give_up_reason) {
+  const auto gives_up = run_start(planner, false);
+  EXPECT_LE(gives_up.result.metrics.steps, 80) << "the start no longer shows the problem";
+  EXPECT_EQ(gives_up.result.stop_reason, give_up_reason);
+  EXPECT_FALSE(gives_up.result.metrics.success);
+  const auto squeezes = run_start(planner, true);
+  std::printf("%s: %s in %d steps, %lld squeeze plans\n", planner.c_str(),
+              squeezes.result.metrics.success ? "success" : "failure", squeezes.result.metrics.steps,
+              static_cast<long long>(squeezes.result.counters.at("squeeze_plans")));
+  EXPECT_GT(squeezes.result.counters.at("squeeze_plans"), 0);
+  EXPECT_TRUE(squeezes.result.metrics.success);
+}
+
+TEST(GapSqueezeEpisode, TareLeavesTheBedroomThroughTheGap) {
+  expect_squeezes_instead_of("tare", "exploration complete: no frontier or active region left");
+}
+
+TEST(GapSqueezeEpisode, FrontierLeavesTheBedroomThroughTheGap) {
+  expect_squeezes_instead_of("frontier", "no reachable exploration target");
+}
+
+}  // namespace
+}  // namespace ssr::eval
