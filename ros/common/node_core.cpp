@@ -308,6 +308,10 @@ void NodeCore::publish_cycle(const Stamp& stamp, const Observation& obs, const C
                           : lookahead_point(obs.pose.position(), command.path, settings_.lookahead);
   const Vec3 way_point = way_point_at(target);
   out_.way_point(out_.now(), way_point);
+  if (command.heading && !command.stop) {
+    const Vec2 end = command.path.empty() ? obs.pose.position() : command.path.back();
+    out_.way_pose(out_.now(), way_point_at(end), *command.heading);
+  }
   out_.goal_reached(command.stop);
   out_.runtime(ms / 1000.0);
   std::string notes;

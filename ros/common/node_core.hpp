@@ -41,6 +41,9 @@ class NodeOutput {
   virtual ~NodeOutput() = default;
   virtual Stamp now() = 0;
   virtual void way_point(const Stamp& stamp, const Vec3& point) = 0;
+  /// Where the path ends and the heading (yaw, rad) to face there (Command::heading: a viewpoint
+  /// chosen for one direction of a narrow camera). Only on cycles whose command has a heading.
+  virtual void way_pose(const Stamp& stamp, const Vec3& point, double yaw) = 0;
   virtual void path(const Stamp& stamp, const std::vector<Vec2>& path) = 0;
   virtual void goal_reached(bool reached) = 0;
   virtual void runtime(double seconds) = 0;

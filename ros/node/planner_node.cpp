@@ -42,7 +42,7 @@ void PlannerNode::connect() {
   for (ros::Subscriber* sub :
        {&odometry_sub_, &scan_sub_, &detections_sub_, &instruction_sub_, &terrain_sub_})
     sub->shutdown();
-  for (ros::Publisher* pub : {&way_point_pub_, &path_pub_, &goal_reached_pub_, &finish_pub_,
+  for (ros::Publisher* pub : {&way_point_pub_, &way_pose_pub_, &path_pub_, &goal_reached_pub_, &finish_pub_,
                               &runtime_pub_, &status_pub_, &markers_pub_, &command_pub_}) {
     pub->shutdown();
   }
@@ -53,6 +53,7 @@ void PlannerNode::connect() {
   instruction_sub_ = nh_.subscribe("ssr/instruction", 2, &PlannerNode::on_instruction, this);
   terrain_sub_ = nh_.subscribe("terrain_map", 1, &PlannerNode::on_terrain, this);
   way_point_pub_ = nh_.advertise<msg::PointStamped>("way_point", 5);
+  way_pose_pub_ = nh_.advertise<msg::PoseStamped>("way_pose", 5);
   path_pub_ = nh_.advertise<msg::Path>("ssr/path", 2);
   goal_reached_pub_ = nh_.advertise<msg::Bool>("ssr/goal_reached", 2, true);
   finish_pub_ = nh_.advertise<msg::Bool>("sensor_coverage_planner/exploration_finish", 2, true);
@@ -112,6 +113,21 @@ void PlannerNode::way_point(const Stamp& stamp, const Vec3& point) {
   way_point.point.y = point.y;
   way_point.point.z = point.z;
   way_point_pub_.publish(way_point);
+}
+
+void PlannerNode::way_pose(const Stamp& stamp, const Vec3& point, double yaw) {
+  msg::PoseStamped pose;
+  pose.header.stamp = ros_time(stamp);
+  pose.header.frame_id = msg::text(core_.settings().world_frame);
+  pose.pose.position.x = point.x;
+  pose.pose.position.y = point.y;
+  pose.pose.position.z = point.z;
+  const Quaternion q = quaternion_of_yaw(yaw);
+  pose.pose.orientation.x = q.x;
+  pose.pose.orientation.y = q.y;
+  pose.pose.orientation.z = q.z;
+  pose.pose.orientation.w = q.w;
+  way_pose_pub_.publish(pose);
 }
 
 void PlannerNode::path(const Stamp& stamp, const std::vector<Vec2>& path) {

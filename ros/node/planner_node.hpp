@@ -46,6 +46,7 @@ class PlannerNode final : private NodeOutput {
   // NodeOutput
   Stamp now() override;
   void way_point(const Stamp& stamp, const Vec3& point) override;
+  void way_pose(const Stamp& stamp, const Vec3& point, double yaw) override;
   void path(const Stamp& stamp, const std::vector<Vec2>& path) override;
   void goal_reached(bool reached) override;
   void runtime(double seconds) override;
@@ -61,7 +62,7 @@ class PlannerNode final : private NodeOutput {
   NodeCore core_;
 
   ros::Subscriber odometry_sub_, scan_sub_, detections_sub_, instruction_sub_, terrain_sub_;
-  ros::Publisher way_point_pub_, path_pub_, goal_reached_pub_, finish_pub_, runtime_pub_,
+  ros::Publisher way_point_pub_, way_pose_pub_, path_pub_, goal_reached_pub_, finish_pub_, runtime_pub_,
       status_pub_, markers_pub_, command_pub_;
   ros::Timer cycle_timer_;
   ros::WallTimer master_timer_;

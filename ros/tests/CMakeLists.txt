@@ -24,6 +24,7 @@ function(ros_test)
 endfunction()
 
 ros_test(NAME way_point_in_free_space SCRIPT test_way_point.py)
+ros_test(NAME way_pose_for_a_narrow_camera SCRIPT test_way_pose.py)
 ros_test(NAME bad_messages SCRIPT test_bad_messages.py)
 ros_test(NAME master_restart SCRIPT test_master_restart.py)
 ros_test(NAME fail_safe SCRIPT test_fail_safe.py)

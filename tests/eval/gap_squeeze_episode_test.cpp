@@ -2,7 +2,7 @@
 // The squeeze end to end (planning/gap_squeeze.hpp): on this tuning start (house 706, episode 01
 // of the `tune` split) the only way out of the bedroom passes about 0.5 m between the bed and a bin.
 // The planner's map, 0.1 m cells inflated by 0.18 + 0.05 m, closes it; the robot, 0.36 m wide,
-// fits. Without the squeeze `tare` and `frontier` called the house explored after 42 and 47
+// fits. Without the squeeze `tare` and `frontier` called the house explored after 42 and 22
 // steps.
 #include <gtest/gtest.h>
 

@@ -18,7 +18,7 @@ namespace ssr::ros2 {
 struct Topics {
   std::string odometry = "/state_estimation_at_scan", scan = "/registered_scan",
               detections = "/object_detections", instruction = "/ssr/instruction",
-              terrain = "/terrain_map", seed = "/ssr/seed", way_point = "/way_point",
+              terrain = "/terrain_map", seed = "/ssr/seed", way_point = "/way_point", way_pose = "/way_pose",
               path = "/ssr/path", goal_reached = "/ssr/goal_reached",
               finish = "/sensor_coverage_planner/exploration_finish", runtime = "/runtime",
               status = "/ssr/status", markers = "/ssr/markers", command = "/ssr/command";

@@ -46,6 +46,7 @@ PlannerNode::PlannerNode(Ros2Settings settings)
             }),
       participant_("ssrzson_ros2"),
       way_point_(participant_, settings_.topics.way_point, Qos::kDefault),
+      way_pose_(participant_, settings_.topics.way_pose, Qos::kDefault),
       path_(participant_, settings_.topics.path, Qos::kDefault),
       goal_reached_(participant_, settings_.topics.goal_reached, Qos::kLatched),
       finish_(participant_, settings_.topics.finish, Qos::kLatched),
@@ -127,6 +128,18 @@ void PlannerNode::way_point(const rosio::Stamp& stamp, const Vec3& p) {
   m.header(header(stamp));
   m.point(point(p.x, p.y, p.z));
   way_point_.write(m);
+}
+
+void PlannerNode::way_pose(const rosio::Stamp& stamp, const Vec3& p, double yaw) {
+  msg::PoseStamped m;
+  m.header(header(stamp));
+  m.pose().position(point(p.x, p.y, p.z));
+  const rosio::Quaternion q = rosio::quaternion_of_yaw(yaw);
+  m.pose().orientation().x(q.x);
+  m.pose().orientation().y(q.y);
+  m.pose().orientation().z(q.z);
+  m.pose().orientation().w(q.w);
+  way_pose_.write(m);
 }
 
 void PlannerNode::path(const rosio::Stamp& stamp, const std::vector<Vec2>& path) {

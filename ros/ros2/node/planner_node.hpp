@@ -29,6 +29,7 @@ class PlannerNode final : private rosio::NodeOutput {
  private:
   rosio::Stamp now() override;
   void way_point(const rosio::Stamp& stamp, const Vec3& point) override;
+  void way_pose(const rosio::Stamp& stamp, const Vec3& point, double yaw) override;
   void path(const rosio::Stamp& stamp, const std::vector<Vec2>& path) override;
   void goal_reached(bool reached) override;
   void runtime(double seconds) override;
@@ -46,6 +47,7 @@ class PlannerNode final : private rosio::NodeOutput {
   Mailbox mailbox_;
   Participant participant_;
   Writer<msg::PointStamped, msg::PointStampedType> way_point_;
+  Writer<msg::PoseStamped, msg::PoseStampedType> way_pose_;
   Writer<msg::Path, msg::PathType> path_;
   Writer<msg::Bool, msg::BoolType> goal_reached_, finish_;
   Writer<msg::Float32, msg::Float32Type> runtime_;
