@@ -7,13 +7,17 @@
 #include "cli_parse.hpp"
 #include "command.hpp"
 #include "ssr/core/error.hpp"
+#include "ssr/core/file_io.hpp"
+#include "ssr/eval/commands.hpp"
 #include "ssr/eval/report.hpp"
+#include "ssr/eval/splits.hpp"
 #include "ssr/eval/sweep.hpp"
 
 namespace cmd_sweep {
 
 struct Args {
   std::string episodes;
+  std::string split;
   std::string planners;
   int shards = 0;
   int cpus_per_task = ssr::eval::SweepSpec{}.cpus_per_task;
@@ -31,12 +35,35 @@ struct Args {
   std::string merge_out;  // merge
 };
 
+// --split NAME: its houses and episodes are generated into DIR/split, which every node reads, as
+// `ssrzson episodes --split NAME --preset P` writes them. Kept once written: a rerun reuses them
+// (and write_sweep refuses a folder that holds a sweep with another preset).
+std::filesystem::path generate_split(const Args& args) {
+  const auto dir = std::filesystem::absolute(args.out) / "split";
+  const auto episodes = dir / "episodes.jsonl";
+  ssr::eval::find_split(args.split);  // an unknown name fails before anything is written
+  if (std::filesystem::exists(episodes)) {
+    std::printf("using the %s split's episodes in %s\n", args.split.c_str(), episodes.c_str());
+    return episodes;
+  }
+  ssr::make_directories(dir);
+  ssr::eval::EpisodesCommand c;
+  c.scenes = {dir / "houses"};
+  c.out = episodes;
+  c.split = args.split;
+  c.preset = args.preset;
+  const auto report = ssr::eval::run_episodes_command(c);
+  std::printf("generated the %s split into %s\n%s", args.split.c_str(), dir.c_str(), report.summary().c_str());
+  return episodes;
+}
+
 void write(const Args& args) {
-  if (args.episodes.empty() || args.planners.empty() || args.shards == 0 || args.out.empty()) {
-    throw ssr::Error("sweep: give --episodes, --planners, --shards and --out (or `sweep status DIR`, `sweep merge DIR`)");
+  if ((args.episodes.empty() && args.split.empty()) || args.planners.empty() || args.shards == 0 || args.out.empty()) {
+    throw ssr::Error(
+        "sweep: give --episodes or --split, --planners, --shards and --out (or `sweep status DIR`, `sweep merge DIR`)");
   }
   ssr::eval::SweepSpec spec;
-  spec.episodes = args.episodes;
+  spec.episodes = args.split.empty() ? std::filesystem::path(args.episodes) : generate_split(args);
   spec.planners = ssr::cli::split_list(args.planners, "--planners");
   spec.shards = args.shards;
   spec.cpus_per_task = args.cpus_per_task;
@@ -72,7 +99,12 @@ void setup(CLI::App& root) {
       "sweep",
       "Run an evaluation as a Slurm job array: write the batch script (and submit it with --submit); "
       "`sweep status DIR` and `sweep merge DIR` follow and join it");
-  cmd->add_option("--episodes", args->episodes, "episodes file (JSONL) or Habitat split file, as for eval");
+  auto* episodes =
+      cmd->add_option("--episodes", args->episodes, "episodes file (JSONL) or Habitat split file, as for eval");
+  cmd->add_option("--split", args->split,
+                  "a named split (cal, tune, val, test; docs/benchmark.md) instead: its houses and episodes are "
+                  "generated into OUT/split for --preset, as `ssrzson episodes --split` writes them")
+      ->excludes(episodes);
   cmd->add_option("--planners", args->planners, "comma-separated planners or variants, as for eval");
   cmd->add_option("--shards", args->shards, "array tasks; task k runs eval --shard k/N")->check(CLI::PositiveNumber);
   cmd->add_option("--cpus-per-task", args->cpus_per_task, "CPUs of each task (eval --jobs)")

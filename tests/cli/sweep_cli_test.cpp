@@ -81,4 +81,26 @@ TEST(SweepCli, WritesTheScriptAndRefusesBadInput) {
   }
 }
 
+TEST(SweepCli, ANamedSplitIsGeneratedIntoTheSweepFolder) {
+  const auto dir = scratch("split");
+  const auto out = dir / "sweep";
+  const std::string sweep = "sweep --split tune --preset habitat --planners oracle --shards 3 --out " + out.string();
+  const CliRun run = run_cli(sweep);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  // The tune split: 12 houses, 58 habitat episodes (docs/benchmark.md), every one tagged tune/1.
+  EXPECT_NE(run.output.find("58 episodes x 1 planners"), std::string::npos) << run.output;
+  const std::string episodes = ssr::read_file(out / "split" / "episodes.jsonl");
+  EXPECT_NE(episodes.find("\"split\":\"tune/1\""), std::string::npos);
+  EXPECT_NE(ssr::read_file(out / "sweep.sbatch").find((out / "split" / "episodes.jsonl").string()), std::string::npos);
+  // A rerun reuses them; a typo'd split name writes nothing.
+  const CliRun again = run_cli(sweep);
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("using the tune split's episodes"), std::string::npos) << again.output;
+  const CliRun typo = run_cli("sweep --split tuen --planners oracle --shards 3 --out " + (dir / "typo").string());
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.output.find("--split tuen: unknown split"), std::string::npos) << typo.output;
+  EXPECT_FALSE(fs::exists(dir / "typo"));
+  fs::remove_all(dir);
+}
+
 }  // namespace sweep_cli_test
