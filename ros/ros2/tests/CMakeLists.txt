@@ -27,7 +27,7 @@ set(ros2_test_env
     "SSR_ROS2_NODE=$<TARGET_FILE:ssrzson_ros2>"
     "SSR_ROS2_CLIENT=$<TARGET_FILE:ssr_ros2_cyclone_client>"
     "SSR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-foreach(mode interop malformed)
+foreach(mode interop malformed way_pose)
   add_test(NAME ros2.cyclone_${mode} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ros2_node.py ${mode})
   set_tests_properties(ros2.cyclone_${mode} PROPERTIES LABELS ros2 TIMEOUT 300 ENVIRONMENT "${ros2_test_env}")
 endforeach()

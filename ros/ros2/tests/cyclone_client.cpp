@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "geometry_msgs/msg/PointStamped.h"
+#include "geometry_msgs/msg/PoseStamped.h"
 #include "nav_msgs/msg/Odometry.h"
 #include "sensor_msgs/msg/PointCloud2.h"
 #include "ssrzson_msgs/msg/PlannerCommand.h"
@@ -74,6 +75,7 @@ class Robot {
     detections_ = writer(&vision_msgs_msg_dds__Detection3DArray__desc, "rt/object_detections", true);
     instruction_ = writer(&std_msgs_msg_dds__String__desc, "rt/ssr/instruction", true);
     way_point_ = reader(&geometry_msgs_msg_dds__PointStamped__desc, "rt/way_point", false);
+    way_pose_ = reader(&geometry_msgs_msg_dds__PoseStamped__desc, "rt/way_pose", false);
     status_ = reader(&std_msgs_msg_dds__String__desc, "rt/ssr/status", true);
     command_ = reader(&ssrzson_msgs_msg_dds__PlannerCommand__desc, "rt/ssr/command", false);
   }
@@ -173,6 +175,19 @@ class Robot {
     });
     return out;
   }
+  /// Way poses received since the last call: position, orientation (x, y, z, w), frame.
+  struct WayPose {
+    double x, y, qx, qy, qz, qw;
+    std::string frame;
+  };
+  std::vector<WayPose> way_poses() {
+    std::vector<WayPose> out;
+    take<geometry_msgs_msg_dds__PoseStamped_>(way_pose_, [&](const auto& m) {
+      const auto& q = m.pose.orientation;
+      out.push_back({m.pose.position.x, m.pose.position.y, q.x, q.y, q.z, q.w, m.header.frame_id});
+    });
+    return out;
+  }
   /// The newest /ssr/status, if any arrived since the last call.
   std::string status() {
     take<std_msgs_msg_dds__String_>(status_, [&](const auto& m) { status_text_ = m.data; });
@@ -225,7 +240,7 @@ class Robot {
     }
   }
 
-  dds_entity_t participant_, odometry_, scan_, detections_, instruction_, way_point_, status_,
+  dds_entity_t participant_, odometry_, scan_, detections_, instruction_, way_point_, way_pose_, status_,
       command_;
   std::string status_text_;
 };
@@ -311,6 +326,29 @@ int interop(Robot& robot) {
   std::printf("way_point (%.2f, %.2f) in '%s' %.0f ms after the first scan; status: %s\n", w.x, w.y,
               w.frame.c_str(), std::chrono::duration<double, std::milli>(w.received - start).count(),
               robot.status().c_str());
+  return 0;
+}
+
+// The node runs with lidar_fov_deg:=180 (test_ros2_node.py): its plan has headings to face.
+int way_pose(Robot& robot) {
+  const auto room = room_cloud();
+  robot.instruction("Help me find the toilet");
+  const auto start = Clock::now();
+  std::vector<Robot::WayPose> got;
+  while (got.empty() && seconds_since(start) < 4.0) {
+    good_step(robot, room);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    got = robot.way_poses();
+  }
+  if (got.empty()) fail("no /way_pose within 4 s from a 180 deg sensor; status: " + robot.status());
+  const auto& p = got.back();
+  const double norm = p.qx * p.qx + p.qy * p.qy + p.qz * p.qz + p.qw * p.qw;
+  if (p.frame != "map" || p.x < 0 || p.x > 8 || p.y < 0 || p.y > 5 || std::abs(p.qx) > 1e-9 ||
+      std::abs(p.qy) > 1e-9 || std::abs(norm - 1) > 1e-9)
+    fail("a /way_pose outside the room, its frame or a rotation about z: (" + std::to_string(p.x) + ", " +
+         std::to_string(p.y) + ") q.z " + std::to_string(p.qz) + " in '" + p.frame + "'");
+  std::printf("way_pose (%.2f, %.2f) yaw %.0f deg in '%s'\n", p.x, p.y,
+              std::atan2(2 * p.qw * p.qz, 1 - 2 * p.qz * p.qz) * 180 / M_PI, p.frame.c_str());
   return 0;
 }
 
@@ -405,7 +443,7 @@ int latency(Robot& robot, int steps) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: ssr_ros2_cyclone_client interop|malformed|latency N\n");
+    std::fprintf(stderr, "usage: ssr_ros2_cyclone_client interop|malformed|way_pose|latency N\n");
     return 2;
   }
   const char* domain_text = std::getenv("ROS_DOMAIN_ID");
@@ -414,6 +452,7 @@ int main(int argc, char** argv) {
   const std::string mode = argv[1];
   if (mode == "interop") return interop(robot);
   if (mode == "malformed") return malformed(robot);
+  if (mode == "way_pose") return way_pose(robot);
   if (mode == "latency") return latency(robot, argc > 2 ? std::atoi(argv[2]) : 100);
   std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
   return 2;

@@ -4,6 +4,7 @@
 of its own so parallel tests and other ROS 2 systems on the machine do not see each other.
   interop    a /way_point within 3 s of the first scan
   malformed  every malformed sample counted on /ssr/status, the node still running and planning
+  way_pose   a 180 deg sensor (lidar_fov_deg:=180): a /way_pose, a rotation about z in the map frame
   latency N  (not a ctest) prints the node's added latency in lockstep
 The node must exit cleanly on SIGINT afterwards."""
 import os
@@ -35,6 +36,8 @@ def main():
     params = ["-p", "cycle_hz:=5"]
     if mode == "malformed":
         params += ["-p", "scan_qos:=default"]  # the 10 MB cloud is sent reliably
+    if mode == "way_pose":
+        params += ["-p", "lidar_fov_deg:=180"]
     if mode == "latency":
         params = ["-p", "lockstep:=true"]
     with tempfile.TemporaryFile() as log:
