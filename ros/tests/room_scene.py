@@ -3,6 +3,7 @@
 2 m beyond it, as sensor_msgs/PointCloud2 (float32 XYZ, like a real registered scan)."""
 import struct
 
+from nav_msgs.msg import Odometry
 from sensor_msgs.msg import PointCloud2, PointField
 
 ROOM = (0.0, 0.0, 6.0, 5.0)  # x0, y0, x1, y1
@@ -39,6 +40,16 @@ def room_cloud(frame="map", stamp=None, shift=(0.0, 0.0)):
     msg.is_dense = True
     msg.data = b"".join(struct.pack("<fff", *p) for p in points)
     return msg
+
+
+def odometry(robot, z=0.5):
+    """The sensor's pose at `robot` (x, y), height `z`, facing +x, in the map frame (stamp unset)."""
+    odom = Odometry()
+    odom.header.frame_id = "map"
+    odom.child_frame_id = "sensor"
+    odom.pose.pose.position.x, odom.pose.pose.position.y, odom.pose.pose.position.z = robot[0], robot[1], z
+    odom.pose.pose.orientation.w = 1.0
+    return odom
 
 
 def inside_map(x, y):

@@ -33,11 +33,7 @@ def main():
 
         start = time.time()
         instruction_pub.publish(String("Help me find the toilet"))
-        odom = Odometry()
-        odom.header.frame_id = "map"
-        odom.child_frame_id = "sensor"
-        odom.pose.pose.position.x, odom.pose.pose.position.y, odom.pose.pose.position.z = ROBOT + (LIDAR_Z,)
-        odom.pose.pose.orientation.w = 1.0
+        odom = room_scene.odometry(ROBOT, LIDAR_Z)
         moved = lambda: [w for w in way_points if abs(w.point.x - ROBOT[0]) + abs(w.point.y - ROBOT[1]) > 0.05]
         while not moved() and time.time() - start < 3.0:
             stamp = rospy.Time.now()

@@ -40,11 +40,7 @@ def main():
             rt.fail("ssrzson_ros did not subscribe", *nodes)
         for _, _, instruction_pub in pubs.values():
             instruction_pub.publish(String("Help me find the toilet"))
-        odom = Odometry()
-        odom.header.frame_id = "map"
-        odom.child_frame_id = "sensor"
-        odom.pose.pose.position.x, odom.pose.pose.position.y, odom.pose.pose.position.z = ROBOT + (LIDAR_Z,)
-        odom.pose.pose.orientation.w = 1.0
+        odom = room_scene.odometry(ROBOT, LIDAR_Z)
         start = time.time()
         while time.time() - start < 4.0:
             stamp = rospy.Time.now()

@@ -6,30 +6,17 @@
 // steps.
 #include <gtest/gtest.h>
 
-#include "ssr/eval/preset.hpp"
-#include "ssr/eval/runner.hpp"
-#include "ssr/sim/house_generator.hpp"
+#include "habitat_start.hpp"
 
 namespace ssr::eval {
 namespace {
 
 EpisodeRun run_start(const std::string& planner, bool squeeze) {
-  const auto options = preset_run_options(load_preset("habitat"), {});
-  sim::HouseGeneratorOptions medium;
-  medium.size = sim::HouseSize::medium;
-  const SceneTruth truth(sim::generate_house(706, medium), truth_options(options));
-  Episode e;
-  e.id = "house_medium_0706-01";
-  e.scene = "house_medium_0706.json";
-  e.goal_category = "chair";
-  e.instruction = "Someone might need a chair";
-  e.start = {2.675, 6.975, -1.5164283450156573};
-  e.seed = 405045807447447072ull;
-  e.geodesic_distance = truth.goal_field("chair")->distance(e.start.position());
+  const HabitatStart start{706, "house_medium_0706-01", "chair", "Someone might need a chair",
+                           {2.675, 6.975, -1.5164283450156573}, 405045807447447072ull};
   YAML::Node config;
   config["squeeze_through_gaps"] = squeeze;
-  static auto reasoner = reasoning::make_reasoner();
-  return run_episode(truth, e, PlannerSpec{planner, config, reasoner, planner}, options);
+  return run_habitat_start(start, planner, config);
 }
 
 void expect_squeezes_instead_of(const std::string& planner, const std::string& give_up_reason) {

@@ -5,30 +5,17 @@
 // look_around_turns existed.
 #include <gtest/gtest.h>
 
-#include "ssr/eval/preset.hpp"
-#include "ssr/eval/runner.hpp"
-#include "ssr/sim/house_generator.hpp"
+#include "habitat_start.hpp"
 
 namespace ssr::eval {
 namespace {
 
 EpisodeRun run_start(const std::string& planner, int look_around_turns) {
-  const auto options = preset_run_options(load_preset("habitat"), {});
-  sim::HouseGeneratorOptions medium;
-  medium.size = sim::HouseSize::medium;
-  const SceneTruth truth(sim::generate_house(1007, medium), truth_options(options));
-  Episode e;
-  e.id = "house_medium_1007-02";
-  e.scene = "house_medium_1007.json";
-  e.goal_category = "chair";
-  e.instruction = "Where is the chair?";
-  e.start = {6.975, 7.025, -2.1920994465116315};
-  e.seed = 12629561839136376962ull;
-  e.geodesic_distance = truth.goal_field("chair")->distance(e.start.position());
+  const HabitatStart start{1007, "house_medium_1007-02", "chair", "Where is the chair?",
+                           {6.975, 7.025, -2.1920994465116315}, 12629561839136376962ull};
   YAML::Node config;
   config["look_around_turns"] = look_around_turns;
-  static auto reasoner = reasoning::make_reasoner();
-  return run_episode(truth, e, PlannerSpec{planner, config, reasoner, planner}, options);
+  return run_habitat_start(start, planner, config);
 }
 
 // Without looking around `planner` gives up within 12 steps with `give_up_reason`; with it, it
