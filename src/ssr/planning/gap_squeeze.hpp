@@ -2,7 +2,6 @@
 #pragma once
 
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "ssr/core/geometry.hpp"
@@ -12,19 +11,22 @@
 namespace ssr::planning {
 
 /// The give-up ladder's squeeze: frontiers are left, none is reachable, the robot has looked
-/// around and swept with the camera. The inflation margin (a hit can lie anywhere in its cell) closes gaps the robot fits
-/// through: a gap of about 0.5 m between a bed and a bin, 0.1 m cells, radius 0.18 + 0.05 leaves no
-/// passable cell, so a house's only doorway out of the start room can vanish from the map. The
-/// squeeze searches once more with the robot's bare radius and goes to the nearest frontier it
-/// reaches. A squeeze target the robot came within `reached` of is not chosen again (a frontier
-/// that stays one once reached, such as unknown space under furniture).
+/// around and swept with the camera. The inflation margin (a hit can lie anywhere in its cell)
+/// closes gaps the robot fits through: a gap of about 0.5 m between a bed and a bin, 0.1 m cells,
+/// radius 0.18 + 0.05 leaves no passable cell, so a house's only doorway out of the start room can
+/// vanish from the map. The squeeze searches once more with the robot's bare radius and goes to
+/// the nearest frontier it reaches. A squeeze target the robot came within kReached of is not
+/// chosen again (a frontier that stays one once reached, such as unknown space under furniture).
 class GapSqueeze {
  public:
   struct Plan {
     std::vector<Vec2> path;
     Vec2 target;
   };
-  void reset() { reached_.clear(); }
+  void reset() {
+    reached_.clear();
+    current_.reset();
+  }
   std::optional<Plan> next(const Vec2& robot, const mapping::OccupancyGrid& grid);
 
   static constexpr double kReached = 0.5;       ///< m
