@@ -37,7 +37,8 @@ Command SsrPolicy::give_up_ladder(const Observation& obs, const Vec2& robot) {
                     fmt_point(grid_->to_world(*frontier)), "explore", GoalKind::kFrontier);
     }
   }
-  if (auto c = stop_.last_resort(obs.pose, *grid_, field_, !grid_->frontier_cells().empty())) return take(*c);
+  const bool frontiers_left = !grid_->frontier_cells().empty();  // the grid does not change below
+  if (auto c = stop_.last_resort(obs.pose, *grid_, field_, frontiers_left)) return take(*c);
   // Lidar exploration is complete but the target was not found: objects in rooms the lidar mapped
   // from a distance may never have been in the camera's view, so look at those surfaces first.
   if (!sweeping_ && options_.camera_sweep && options_.camera_coverage == "off") {
@@ -46,7 +47,7 @@ Command SsrPolicy::give_up_ladder(const Observation& obs, const Vec2& robot) {
     ++stats_.counters["camera_sweeps"];
     return plan(obs);
   }
-  if (auto c = stop_.squeeze(obs.pose, *grid_, !grid_->frontier_cells().empty())) return take(*c);
+  if (auto c = stop_.squeeze(obs.pose, *grid_, frontiers_left)) return take(*c);
   return take(stop_.final_command(obs.pose, *grid_, field_, "exploration complete: no frontier or active region left"));
 }
 
