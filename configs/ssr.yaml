@@ -1,4 +1,4 @@
-# SSR-ZSON planner (`--planner ssr`; `tare` = the same with semantics off).
+# SSR-ZSON planner (`--planner ssr`; `ssr_geometric` = the same with semantics off; `tare` reads the keys it honours).
 # Every key is optional (defaults = the values below); unknown keys are errors.
 # Override any key from the command line: --set lambda2=0, --set occupancy.robot_radius=0.2
 # Symbols refer to the SSR-ZSON paper (Meng et al.); docs/planner.md explains each reading.
@@ -48,6 +48,7 @@ focus_target_region: true    # the local tour visits the target region's viewpoi
 region_distance_scale: 8.0   # d0 [m]: regions are visited greedily by S̄_C·d0/(d0+d), d = path distance (0 = by S̄_C alone)
 global_samples_per_region: 4 # viewpoints sampled per region outside the local horizon (TARE's global layer)
 global_regions_per_cycle: 8  # regions outside the horizon re-scored per cycle (round robin)
+global_layer: regions        # regions (§III-C: scored, visited greedily) | subspaces (TARE: a TSP tour over exploring subspaces a fifth of the horizon wide; `tare` uses it); focus_target_region applies to regions only
 
 # --- paper-faithful switches (docs/planner.md §2.4, §2.5, §3.1, §3.2); all off = the defaults ---
 dynamic_lambdas: false       # per replan: λ1·(1 + u), λ2·(1 + e); u = unknown share of the local horizon, e below

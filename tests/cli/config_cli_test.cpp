@@ -32,7 +32,7 @@ TEST(ConfigCli, ListsEverySectionWithDefaultsRangesAndMeanings) {
     EXPECT_TRUE(has(run.output, "[" + section + "]  --set " + section + ".KEY=VALUE")) << section;
   }
   for (const char* planner :
-       {"ssr", "ssr_paper", "tare", "frontier", "dwfe", "utility_frontier", "semantic_frontier", "value_map", "voronoi",
+       {"ssr", "ssr_paper", "ssr_geometric", "tare", "frontier", "dwfe", "utility_frontier", "semantic_frontier", "value_map", "voronoi",
         "random"}) {
     EXPECT_TRUE(has(run.output, std::string("[") + planner + "]")) << planner;
   }
@@ -55,6 +55,18 @@ TEST(ConfigCli, OneSectionQuotesTheCodesDefaultsAndRanges) {
   EXPECT_TRUE(has(config_row(ssr.output, "use_semantics"), "true/false")) << ssr.output;
   EXPECT_TRUE(has(config_row(ssr.output, "camera_coverage"), "off, surfaces or cells")) << ssr.output;
   EXPECT_TRUE(has(config_row(ssr.output, "occupancy.robot_radius"), "in [0, 2)")) << ssr.output;
+
+  // The geometric planners list only the keys they honour.
+  const auto geometric = run_cli("config --section ssr_geometric");
+  ASSERT_EQ(geometric.exit_code, 0) << geometric.output;
+  EXPECT_TRUE(config_row(geometric.output, "lambda2").empty()) << geometric.output;
+  EXPECT_FALSE(config_row(geometric.output, "coverage_tau").empty()) << geometric.output;
+  const auto tare = run_cli("config --section tare");
+  ASSERT_EQ(tare.exit_code, 0) << tare.output;
+  for (const char* ignored : {"lambda2", "use_semantics", "coverage_tau", "subregion_size", "region_distance_scale"}) {
+    EXPECT_TRUE(config_row(tare.output, ignored).empty()) << ignored << "\n" << tare.output;
+  }
+  EXPECT_FALSE(config_row(tare.output, "local_horizon_size").empty()) << tare.output;
 
   const auto episode = run_cli("config --section episode");
   EXPECT_TRUE(has(config_row(episode.output, "max_steps"), " 500 ")) << episode.output;

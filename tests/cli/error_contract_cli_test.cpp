@@ -61,7 +61,7 @@ TEST(ErrorContract, SetValuesThatScaleWorkAreBounded) {
   expect_exit2(run + "--set ssr.viewpoint_samples=100000000", "viewpoint_samples must be in [1, 10000]");
   expect_exit2(run + "--set ssr.global_samples_per_region=1000000", "global_samples_per_region must be in [0, 100]");
   expect_exit2(run + "--set ssr.sensor_range=1e9", "sensor_range must be in (0, 50]");
-  expect_exit2(run + "--set tare.r_xy=1e9", "r_xy must be in (0, 20]");
+  expect_exit2(run + "--set ssr.r_xy=1e9", "r_xy must be in (0, 20]");
   expect_exit2(run + "--set ssr.semantic_radius=1e9", "semantic_radius must be in (0, 20]");
   expect_exit2(run + "--set ssr.subregion_size=0.0001", "subregion_size must be >= 1 m");
   expect_exit2(run + "--set ssr.tsp_time_budget_ms=1e9", "tsp_time_budget_ms must be in [0, 1000]");

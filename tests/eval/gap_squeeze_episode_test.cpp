@@ -2,8 +2,8 @@
 // The squeeze end to end (planning/gap_squeeze.hpp): on this tuning start (house 706, episode 01
 // of the `tune` split) the only way out of the bedroom passes about 0.5 m between the bed and a bin.
 // The planner's map, 0.1 m cells inflated by 0.18 + 0.05 m, closes it; the robot, 0.36 m wide,
-// fits. Without the squeeze `tare` and `frontier` called the house explored after 42 and 22
-// steps.
+// fits. Without the squeeze `ssr_geometric` (then named `tare`) and `frontier` called the house
+// explored after 42 and 22 steps.
 #include <gtest/gtest.h>
 
 #include "habitat_start.hpp"
@@ -32,8 +32,8 @@ void expect_squeezes_instead_of(const std::string& planner, const std::string& g
   EXPECT_TRUE(squeezes.result.metrics.success);
 }
 
-TEST(GapSqueezeEpisode, TareLeavesTheBedroomThroughTheGap) {
-  expect_squeezes_instead_of("tare", "exploration complete: no frontier or active region left");
+TEST(GapSqueezeEpisode, SsrGeometricLeavesTheBedroomThroughTheGap) {
+  expect_squeezes_instead_of("ssr_geometric", "exploration complete: no frontier or active region left");
 }
 
 TEST(GapSqueezeEpisode, FrontierLeavesTheBedroomThroughTheGap) {

@@ -10,7 +10,7 @@ namespace ssr::planning::ssr_planner {
 namespace {
 
 // Flat keys of SsrOptions; update with the struct (the test then checks configs/ssr.yaml lists them).
-constexpr std::size_t kSsrKeyCount = 92;
+constexpr std::size_t kSsrKeyCount = 93;
 
 std::string load_error(const std::string& yaml) {
   try {
@@ -71,6 +71,7 @@ TEST(SsrOptions, ShippedConfigEqualsTheDefaults) {
   EXPECT_EQ(o.region_switch_margin, d.region_switch_margin);
   EXPECT_EQ(o.global_samples_per_region, d.global_samples_per_region);
   EXPECT_EQ(o.global_regions_per_cycle, d.global_regions_per_cycle);
+  EXPECT_EQ(o.global_layer, d.global_layer);
   EXPECT_EQ(o.dynamic_lambdas, d.dynamic_lambdas);
   EXPECT_EQ(o.lambda_semantic_saturation, d.lambda_semantic_saturation);
   EXPECT_EQ(o.semantic_activation, d.semantic_activation);

@@ -124,7 +124,7 @@ RunResult simulate(Policy& policy, const MiniWorld& world, Pose2 start, int max_
 
 TEST(SsrPolicy, HeadsForTheOnlyExit) {
   const MiniWorld world = room_with_exit();
-  for (const char* name : {"ssr", "tare"}) {
+  for (const char* name : {"ssr", "ssr_geometric", "tare"}) {
     auto policy = make_policy(name, PolicyContext{});
     policy->reset({"toilet", "find a toilet"});
     const RunResult r = simulate(*policy, world, {-1.5, 0.5, 0.0}, 200);
@@ -173,6 +173,47 @@ TEST(SsrPolicy, CameraSweepFindsATargetTheLidarExplorationMissed) {
   EXPECT_EQ(n.reason, "exploration complete: no frontier or active region left");
 }
 
+TEST(SsrPolicy, TareToursSubspacesWithoutCoverageMemoryOrRegionScores) {
+  const MiniWorld world = room_with_exit();
+  auto policy = make_policy("tare", PolicyContext{});
+  policy->reset({"toilet", "find a toilet"});
+  const RunResult r = simulate(*policy, world, {-1.5, 0.5, 0.0}, 200);
+  EXPECT_GT(r.max_x, 4.0) << r.reason;
+  auto counters = policy->stats().counters;
+  EXPECT_GT(counters["subspaces_exploring"] + counters["subspaces_covered"], 0);
+  EXPECT_EQ(counters["regions_worthless"], 0);  // no coverage memory
+  EXPECT_EQ(counters["global_evaluations"], 0);  // no region scoring
+  // The same walk as ssr_geometric marks regions worthless and scores regions.
+  auto twin = make_policy("ssr_geometric", PolicyContext{});
+  twin->reset({"toilet", "find a toilet"});
+  simulate(*twin, world, {-1.5, 0.5, 0.0}, 200);
+  EXPECT_GT(twin->stats().counters["global_evaluations"], 0);
+}
+
+TEST(SsrPolicy, PlannersRefuseTheKeysTheyIgnore) {
+  auto with = [](const char* assignment) {
+    YAML::Node config;
+    apply_override(config, assignment);
+    PolicyContext ctx;
+    ctx.config = config;
+    return ctx;
+  };
+  // Semantics: ssr reads them, neither geometric planner does.
+  EXPECT_NO_THROW(make_policy("ssr", with("lambda2=0.3")));
+  EXPECT_THROW(make_policy("ssr_geometric", with("lambda2=0.3")), Error);
+  EXPECT_THROW(make_policy("tare", with("room_lookahead=true")), Error);
+  // Coverage memory and region scoring: ssr_geometric has them, tare has TARE's subspaces instead.
+  EXPECT_NO_THROW(make_policy("ssr_geometric", with("coverage_tau=0.6")));
+  EXPECT_THROW(make_policy("tare", with("coverage_tau=0.6")), Error);
+  EXPECT_THROW(make_policy("tare", with("region_distance_scale=4")), Error);
+  // What every planner of the pipeline shares stays.
+  EXPECT_NO_THROW(make_policy("tare", with("local_horizon_size=12")));
+  EXPECT_NO_THROW(make_policy("tare", with("occupancy.robot_radius=0.2")));
+  // TARE's global layer is a key of ssr too (an ablation), with its value checked.
+  EXPECT_NO_THROW(make_policy("ssr", with("global_layer=subspaces")));
+  EXPECT_THROW(make_policy("ssr", with("global_layer=subspace")), Error);
+}
+
 TEST(SsrPolicy, StopsWhenAClosedRoomIsExplored) {
   MiniWorld world;
   world.walls = {{{-2, -2}, {2, -2}}, {{-2, 2}, {2, 2}}, {{-2, -2}, {-2, 2}}, {{2, -2}, {2, 2}}};
@@ -218,7 +259,7 @@ TEST(SsrPolicy, SnapshotHasTheFigureFiveLayers) {
   EXPECT_FALSE(s.regions.empty());
 }
 
-TEST(SsrPolicy, SemanticsOffIsExactlyTare) {
+TEST(SsrPolicy, SemanticsOffIsExactlySsrGeometric) {
   // A world with a related object in view (the mini world's sink next to the toilet target).
   MiniWorld world = room_with_exit();
   world.target = Vec3{10.0, 0.0, 0.4};
@@ -231,7 +272,7 @@ TEST(SsrPolicy, SemanticsOffIsExactlyTare) {
   PolicyContext plain;
   plain.seed = 5;
   auto a = make_policy("ssr", off);
-  auto b = make_policy("tare", plain);
+  auto b = make_policy("ssr_geometric", plain);
   a->reset({"toilet", "x"});
   b->reset({"toilet", "x"});
   Pose2 pa{-1.5, 0.5, 0.0}, pb = pa;
@@ -339,7 +380,7 @@ TEST(SsrPolicy, CommitmentKeepsTheExplorationGoal) {
     apply_override(config, "focus_target_region=false");  // region switches would move the goal too
     PolicyContext ctx;
     ctx.config = config;
-    auto policy = make_policy("tare", ctx);
+    auto policy = make_policy("ssr_geometric", ctx);
     policy->reset({"toilet", "find a toilet"});
     const auto goals = goals_over(*policy, world, {-1.5, 0.5, 0.0}, 30);
     return std::make_pair(goal_changes(goals), policy->stats().counters["goals_kept"]);

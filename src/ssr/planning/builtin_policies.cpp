@@ -23,7 +23,9 @@ std::vector<PolicyInfo> builtin_policies() {
                  ssr_planner::make_ssr_policy});
   out.push_back({"ssr_paper", "SSR-ZSON as the paper writes it (§III, every switch as written; docs/planner.md §13)",
                  ssr_planner::make_ssr_paper_policy});
-  out.push_back({"tare", "TARE-style geometric explorer: the ssr pipeline with semantics off (baseline)",
+  out.push_back({"ssr_geometric", "the ssr pipeline with semantics off: what the paper's semantics add (ablation)",
+                 ssr_planner::make_ssr_geometric_policy});
+  out.push_back({"tare", "TARE (Cao et al., RSS 2021): local viewpoint tour + global TSP over exploring subspaces, geometry only (baseline)",
                  ssr_planner::make_tare_policy});
   out.push_back({"semantic_frontier", "commonsense-guided frontiers, L3MVN/ESC-style: relevance near a frontier vs. distance (baseline)",
                  make_semantic_frontier_policy});

@@ -89,6 +89,9 @@ bool SsrOptions::is_valid(std::string* error) const {
   if (c.ok && camera_coverage != "off" && camera_coverage != "surfaces" && camera_coverage != "cells") {
     c.fail("camera_coverage must be off, surfaces or cells, got '" + camera_coverage + "'");
   }
+  if (c.ok && global_layer != "regions" && global_layer != "subspaces") {
+    c.fail("global_layer must be regions or subspaces, got '" + global_layer + "'");
+  }
   c.at_least("min_coverage_cells", min_coverage_cells, 1);
   c.positive_at_most("semantic_radius", semantic_radius, kMaxQueryRadius);
   c.in_range("effective_relevance", effective_relevance, 0.0, 1.0);
@@ -148,26 +151,20 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   return from_yaml(node, source, SsrOptions{});
 }
 
-SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& source, SsrOptions base) {
+SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& source, SsrOptions base, SsrKeys keys) {
   SsrOptions o = std::move(base);
   ConfigReader r(node, source);
-  r.get("use_semantics", o.use_semantics);
-  r.get("use_coverage_memory", o.use_coverage_memory);
-  r.get("use_two_phase_search", o.use_two_phase_search);
+  // Every planner of the pipeline: the cycle, the viewpoints' geometry, the local tour.
   r.get("replan_period_s", o.replan_period_s);
   r.get("local_horizon_size", o.local_horizon_size);
   r.get("viewpoint_samples", o.viewpoint_samples);
   r.get("lambda1", o.lambda1);
-  r.get("lambda2", o.lambda2);
   r.get("sensor_range", o.sensor_range);
   r.get("coverage_rays", o.coverage_rays);
   r.get("unknown_depth", o.unknown_depth);
   r.get("min_coverage_cells", o.min_coverage_cells);
   r.get("camera_coverage", o.camera_coverage);
   r.get("camera_sweep", o.camera_sweep);
-  r.get("semantic_radius", o.semantic_radius);
-  r.get("effective_relevance", o.effective_relevance);
-  r.get("semantic_saturation", o.semantic_saturation);
   r.get("screening_threshold", o.screening_threshold);
   r.get("min_marginal_score", o.min_marginal_score);
   r.get("max_final_viewpoints", o.max_final_viewpoints);
@@ -177,39 +174,53 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   r.get("waypoint_reached", o.waypoint_reached);
   r.get("search_distance", o.search_distance);
   r.get("commit_to_goal", o.commit_to_goal);
-  r.get("subregion_size", o.subregion_size);
-  r.get("r_xy", o.r_xy);
-  r.get("phase_one_threshold", o.phase_one_threshold);
-  r.get("activation_threshold", o.activation_threshold);
-  r.get("region_semantic_weight", o.region_semantic_weight);
-  r.get("region_switch_margin", o.region_switch_margin);
-  r.get("region_distance_scale", o.region_distance_scale);
-  r.get("focus_target_region", o.focus_target_region);
-  r.get("global_samples_per_region", o.global_samples_per_region);
-  r.get("global_regions_per_cycle", o.global_regions_per_cycle);
-  r.get("dynamic_lambdas", o.dynamic_lambdas);
-  r.get("lambda_semantic_saturation", o.lambda_semantic_saturation);
-  r.get("semantic_activation", o.semantic_activation);
-  r.get("semantic_activation_threshold", o.semantic_activation_threshold);
-  r.get("activation_persistence_cycles", o.activation_persistence_cycles);
-  r.get("density_over_instances", o.density_over_instances);
-  r.get("instance_radius", o.instance_radius);
-  r.get("region_score_as_written", o.region_score_as_written);
-  r.get("semantic_gain", o.semantic_gain);
-  r.get("region_evidence", o.region_evidence);
-  r.get("room_lookahead", o.room_lookahead);
-  r.get("room_label_smoothing", o.room_label_smoothing);
-  r.get("room_same_share", o.room_same_share);
-  r.get("room_adjacency_floor", o.room_adjacency_floor);
-  r.get("semantic_trust_spread", o.semantic_trust_spread);
-  r.get("semantic_alpha", o.semantic_alpha);
-  r.get("coverage_cells", o.coverage_cells);
-  r.get("fov_radius", o.fov_radius);
-  r.get("coverage_tau", o.coverage_tau);
-  r.get("heading_min_displacement", o.heading_min_displacement);
+  if (keys.regions) {
+    r.get("subregion_size", o.subregion_size);
+    r.get("global_layer", o.global_layer);
+    r.get("activation_threshold", o.activation_threshold);
+    r.get("region_switch_margin", o.region_switch_margin);
+    r.get("region_distance_scale", o.region_distance_scale);
+    r.get("focus_target_region", o.focus_target_region);
+    r.get("global_samples_per_region", o.global_samples_per_region);
+    r.get("global_regions_per_cycle", o.global_regions_per_cycle);
+    r.get("region_score_as_written", o.region_score_as_written);
+  }
+  if (keys.semantics) {
+    r.get("use_semantics", o.use_semantics);
+    r.get("use_two_phase_search", o.use_two_phase_search);
+    r.get("lambda2", o.lambda2);
+    r.get("semantic_radius", o.semantic_radius);
+    r.get("effective_relevance", o.effective_relevance);
+    r.get("semantic_saturation", o.semantic_saturation);
+    r.get("r_xy", o.r_xy);
+    r.get("phase_one_threshold", o.phase_one_threshold);
+    r.get("region_semantic_weight", o.region_semantic_weight);
+    r.get("dynamic_lambdas", o.dynamic_lambdas);
+    r.get("lambda_semantic_saturation", o.lambda_semantic_saturation);
+    r.get("semantic_activation", o.semantic_activation);
+    r.get("semantic_activation_threshold", o.semantic_activation_threshold);
+    r.get("activation_persistence_cycles", o.activation_persistence_cycles);
+    r.get("density_over_instances", o.density_over_instances);
+    r.get("instance_radius", o.instance_radius);
+    r.get("semantic_gain", o.semantic_gain);
+    r.get("region_evidence", o.region_evidence);
+    r.get("room_lookahead", o.room_lookahead);
+    r.get("room_label_smoothing", o.room_label_smoothing);
+    r.get("room_same_share", o.room_same_share);
+    r.get("room_adjacency_floor", o.room_adjacency_floor);
+    r.get("semantic_trust_spread", o.semantic_trust_spread);
+    r.get("semantic_alpha", o.semantic_alpha);
+    o.semantic_buffer = mapping::read_semantic_buffer_options(r.section("semantic_buffer"));
+  }
+  if (keys.memory) {
+    r.get("use_coverage_memory", o.use_coverage_memory);
+    r.get("coverage_cells", o.coverage_cells);
+    r.get("fov_radius", o.fov_radius);
+    r.get("coverage_tau", o.coverage_tau);
+    r.get("heading_min_displacement", o.heading_min_displacement);
+  }
   o.stop = read_stop_options(r);
   o.occupancy = mapping::read_occupancy_options(r.section("occupancy"));
-  o.semantic_buffer = mapping::read_semantic_buffer_options(r.section("semantic_buffer"));
   r.finish();
   std::string error;
   if (!o.is_valid(&error)) throw Error(source + ": " + error);
@@ -241,6 +252,14 @@ SsrOptions SsrOptions::without_semantics() const {
   SsrOptions o = *this;
   o.use_semantics = false;
   o.lambda2 = 0.0;
+  return o;
+}
+
+SsrOptions SsrOptions::tare() {
+  SsrOptions o = SsrOptions{}.without_semantics();
+  o.use_coverage_memory = false;
+  o.global_layer = "subspaces";
+  o.focus_target_region = false;  // TARE's local path visits every picked viewpoint
   return o;
 }
 

@@ -14,6 +14,14 @@
 
 namespace ssr::planning::ssr_planner {
 
+/// Which groups of keys a planner reads: one that has no semantics, no coverage memory or no
+/// region scoring refuses their keys as unknown instead of accepting settings it ignores.
+struct SsrKeys {
+  bool semantics = true;  ///< λ2, the semantic cloud and region semantic scores, room beliefs
+  bool memory = true;     ///< the coverage memory (§III-D)
+  bool regions = true;    ///< region scoring and visiting order (§III-C), global_layer
+};
+
 struct SsrOptions {
   // --- ablation switches -------------------------------------------------------------------
   bool use_semantics = true;        ///< off: λ2 ignored, no region semantic score (the `tare` baseline)
@@ -63,6 +71,10 @@ struct SsrOptions {
   double region_distance_scale = 8.0;    ///< d0 of the visiting order S̄_C·d0/(d0+d) [m]; 0 = pure descending S̄_C
   int global_samples_per_region = 4;     ///< viewpoints sampled in each region outside the local horizon
   int global_regions_per_cycle = 8;      ///< regions outside the horizon re-scored per cycle (round robin)
+  /// The global layer: "regions" (§III-C: regions scored and visited greedily, the paper's) or
+  /// "subspaces" (TARE's: a TSP tour over exploring subspaces, tare_subspaces.hpp; the `tare`
+  /// planner's, and `ssr` with TARE's global layer for an ablation).
+  std::string global_layer = "regions";
 
   // --- paper-faithful switches (issue 11; docs/planner.md §2.4, §2.5, §3.1, §3.2); off = the defaults ---
   bool dynamic_lambdas = false;                ///< λ1·(1 + u), λ2·(1 + e) per replan from the local horizon (§2.4)
@@ -124,10 +136,13 @@ struct SsrOptions {
   /// Reads the options from `node` (null = defaults); unknown keys and bad values throw
   /// ssr::Error naming `source` and the key.
   static SsrOptions from_yaml(const YAML::Node& node, const std::string& source);
-  /// The same over `base` instead of the defaults (`ssr_paper`).
-  static SsrOptions from_yaml(const YAML::Node& node, const std::string& source, SsrOptions base);
-  /// Options of the geometric `tare` baseline: the same pipeline with semantics off.
+  /// The same over `base` instead of the defaults (`ssr_paper`, `tare`), reading only `keys`.
+  static SsrOptions from_yaml(const YAML::Node& node, const std::string& source, SsrOptions base, SsrKeys keys = {});
+  /// `ssr_geometric`: the same pipeline with semantics off.
   SsrOptions without_semantics() const;
+  /// `tare`: semantics off, no coverage memory, TARE's global layer (tare_subspaces.hpp) and its
+  /// local tour through every picked viewpoint.
+  static SsrOptions tare();
   /// `ssr_paper`: §III as written (docs/planner.md §13): the paper-faithful switches on, the
   /// measured departures (commitment, focus, distance discount, camera sweep) off, no look-ahead.
   static SsrOptions paper();

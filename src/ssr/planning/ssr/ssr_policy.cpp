@@ -63,6 +63,13 @@ SsrOptions validated(SsrOptions o) {
   return o;
 }
 
+TareThresholds tare_thresholds(const SsrOptions& o) {
+  TareThresholds t;
+  t.small_coverage = o.min_coverage_cells;
+  t.big_coverage = static_cast<int>(std::ceil(o.min_coverage_cells * 100.0 / 60.0));  // TARE's 100 vs 60 points
+  return t;
+}
+
 // Rays across the camera FOV for the coverage layer: as dense as the S_cov rays.
 int camera_rays(const SsrOptions& o) {
   return std::max(2, static_cast<int>(o.coverage_rays * o.fov_angle() / (2 * M_PI)) + 1);
@@ -86,6 +93,7 @@ SsrPolicy::SsrPolicy(SsrOptions options, std::shared_ptr<reasoning::Reasoner> re
       evaluator_(viewpoint_params(options_), options_.occupancy.resolution),
       sweep_evaluator_(sweep_params(options_), options_.occupancy.resolution),
       region_planner_(options_),
+      subspaces_(options_.local_horizon_size / TareSubspaces::kNeighbourhood, tare_thresholds(options_)),
       tsp_(make_tsp_solver()) {
   if (options_.density_over_instances) semantic_.track_instances(options_.instance_radius);
 }
@@ -114,6 +122,7 @@ void SsrPolicy::reset(const Goal& goal) {
   cycle_ = 0;
   robot_ = {};
   region_planner_.reset();
+  subspaces_.reset();
   viewpoints_ = {};
   tour_.clear();
   path_.clear();
@@ -268,7 +277,7 @@ std::optional<Command> SsrPolicy::keep_commitment(const std::optional<mapping::R
   switch (goal_kind_) {
     case GoalKind::kViewpoint: {
       const auto region = subregions_.region_of(goal);
-      if (options_.focus_target_region && target && !(region == *target)) return std::nullopt;
+      if (focuses_on_target() && target && !(region == *target)) return std::nullopt;
       if (options_.use_coverage_memory && subregions_.state(region) == mapping::RegionState::kWorthless) return std::nullopt;
       const Viewpoint v = evaluator().evaluate(*grid_, &camera_, density_cloud(), goal);
       if (v.coverage < options_.min_coverage_cells) return std::nullopt;
@@ -279,7 +288,7 @@ std::optional<Command> SsrPolicy::keep_commitment(const std::optional<mapping::R
     case GoalKind::kRegion:
       // New local viewpoints (a room passed on the way) come first, as without commitment.
       if (local_work || !target || !goal_region_ || !(*target == *goal_region_)) return std::nullopt;
-      why = "global: keep going to region " + fmt_point(subregions_.center(*target));
+      why = "global: keep going to " + global_name(*target);
       break;
     case GoalKind::kFrontier:
       if (local_work || !grid_->is_frontier(grid_->to_index(goal))) return std::nullopt;
@@ -304,6 +313,57 @@ std::optional<double> SsrPolicy::final_viewpoint_heading(const Vec2& p) const {
     if (viewpoints_.sampled[i].position == p) return view_heading(viewpoints_.sampled[i]);
   }
   return std::nullopt;
+}
+
+bool SsrPolicy::focuses_on_target() const {
+  return options_.focus_target_region && options_.global_layer == "regions";  // sub-regions, not subspaces
+}
+
+std::string SsrPolicy::global_name(const mapping::RegionIndex& target) const {
+  return options_.global_layer == "subspaces" ? "subspace " + fmt_point(subspaces_.center(target))
+                                              : "region " + fmt_point(subregions_.center(target));
+}
+
+GlobalChoice SsrPolicy::choose_region(const Vec2& robot, const Box2& horizon) {
+  if (room_beliefs_) room_beliefs_->update(semantic_.index(), subregions_);
+  region_planner_.update(*grid_, subregions_, &camera_, semantic_.index(), evaluator(), viewpoints_, horizon, robot,
+                         rng_, stats_.counters["replans"], &field_, &density_cloud(), room_beliefs_.get());
+  stats_.counters["global_evaluations"] = region_planner_.global_evaluations();
+  if (room_beliefs_) stats_.counters["semantics_untrusted_replans"] = region_planner_.untrusted_replans();
+  GlobalChoice out;
+  out.target = region_planner_.choose_target(field_, *grid_);
+  if (!out.target) return out;
+  out.anchor = region_planner_.record(*out.target)->anchor;
+  if (out.anchor && blocked(*out.anchor)) out.anchor.reset();
+  out.elsewhere = !(*out.target == subregions_.region_of(robot));
+  char score[32];
+  std::snprintf(score, sizeof score, " (score %.2f)", region_planner_.record(*out.target)->score);
+  out.name = global_name(*out.target) + score;
+  return out;
+}
+
+// TARE's global layer: statuses from this cycle's candidates, then the first exploring subspace of
+// the tour that is not given up (TARE would keep it on the tour; a blocked one is never reached).
+GlobalChoice SsrPolicy::choose_subspace(const Vec2& robot) {
+  subspaces_.update(viewpoints_, robot);
+  stats_.counters["subspaces_exploring"] = subspaces_.count(SubspaceStatus::kExploring);
+  stats_.counters["subspaces_covered"] = subspaces_.count(SubspaceStatus::kCovered);
+  GlobalChoice out;
+  const auto tour = subspaces_.global_tour(*grid_, robot, field_, options_.search_distance, scratch_field_, *tsp_,
+                                           {options_.tsp_time_budget_ms, options_.tsp_max_iterations});
+  if (!tour) return out;
+  ++stats_.counters["global_tours"];
+  for (std::size_t k = 0; k < tour->cells.size(); ++k) {
+    if (blocked(tour->points[k])) continue;
+    out.target = tour->cells[k];
+    out.anchor = tour->points[k];
+    out.elsewhere = true;  // the tour holds only subspaces outside the robot's neighbourhood
+    char stops[48];
+    std::snprintf(stops, sizeof stops, " (global tour of %zu, %.1f m)", tour->cells.size(), tour->length);
+    out.name = global_name(tour->cells[k]) + stops;
+    break;
+  }
+  return out;
 }
 
 Command SsrPolicy::plan(const Observation& obs) {
@@ -345,23 +405,16 @@ Command SsrPolicy::plan(const Observation& obs) {
   }
   add_ms("viewpoints", t);
 
-  // (4) regions and the target region.
+  // (4) the global layer: the target region (or TARE subspace) and where to enter it.
   t = SteadyClock::now();
-  if (room_beliefs_) room_beliefs_->update(semantic_.index(), subregions_);
-  region_planner_.update(*grid_, subregions_, &camera_, semantic_.index(), evaluator(), viewpoints_, horizon, robot,
-                         rng_, stats_.counters["replans"], &field_, &density_cloud(), room_beliefs_.get());
-  stats_.counters["global_evaluations"] = region_planner_.global_evaluations();
-  if (room_beliefs_) stats_.counters["semantics_untrusted_replans"] = region_planner_.untrusted_replans();
-  auto target = region_planner_.choose_target(field_, *grid_);
-  std::optional<Vec2> anchor;
-  if (target) {
-    anchor = region_planner_.record(*target)->anchor;
-    if (anchor && blocked(*anchor)) anchor.reset();
-  }
-  const bool elsewhere = target && !(*target == subregions_.region_of(robot));
+  const GlobalChoice global = options_.global_layer == "subspaces" ? choose_subspace(robot)
+                                                                   : choose_region(robot, horizon);
+  const auto& target = global.target;
+  const auto& anchor = global.anchor;
+  const bool elsewhere = global.elsewhere;
   // The target region steers the local tour: its own viewpoints when it has any; otherwise the
   // robot heads for it (global move) instead of touring viewpoints elsewhere first.
-  if (options_.focus_target_region && target) {
+  if (focuses_on_target() && target) {
     std::vector<Vec2> inside;
     for (const auto& p : stops) {
       if (subregions_.region_of(p) == *target) inside.push_back(p);
@@ -395,18 +448,15 @@ Command SsrPolicy::plan(const Observation& obs) {
     const Vec2 next = tour_.size() > 1 ? tour_[1] : stops.front();
     if (auto path = field_.path_to(*grid_, grid_->to_index(next))) {
       std::string why = "local tour: " + std::to_string(stops.size()) + " viewpoints, next " + fmt_point(next);
-      if (elsewhere && anchor) why += ", toward region " + fmt_point(subregions_.center(*target));
+      if (elsewhere && anchor) why += ", toward " + global.name;
       return follow(std::move(*path), next, why, "explore", GoalKind::kViewpoint, final_viewpoint_heading(next));
     }
   }
   // No useful local viewpoint: travel to the target region (TARE's global path).
   if (anchor) {
     if (auto path = field_.path_to(*grid_, grid_->to_index(*anchor))) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "global: to region %s (score %.2f)", fmt_point(subregions_.center(*target)).c_str(),
-                    region_planner_.record(*target)->score);
       ++stats_.counters["global_moves"];
-      Command c = follow(std::move(*path), *anchor, buf, "explore", GoalKind::kRegion);
+      Command c = follow(std::move(*path), *anchor, "global: to " + global.name, "explore", GoalKind::kRegion);
       goal_region_ = target;
       return c;
     }
@@ -430,9 +480,20 @@ std::unique_ptr<Policy> make_ssr_paper_policy(const PolicyContext& context) {
                                      context.budget);
 }
 
+std::unique_ptr<Policy> make_ssr_geometric_policy(const PolicyContext& context) {
+  auto options = SsrOptions::from_yaml(context.config, "ssr_geometric planner config", SsrOptions{}.without_semantics(),
+                                       {.semantics = false})
+                     .with_sensor(context.sensor);
+  // The reasoner only matches detection labels to the goal (one vocabulary); semantics stay off.
+  auto reasoner = context.reasoner ? context.reasoner : reasoning::make_reasoner();
+  return std::make_unique<SsrPolicy>(std::move(options), std::move(reasoner), context.seed, context.sensor,
+                                     context.budget);
+}
+
 std::unique_ptr<Policy> make_tare_policy(const PolicyContext& context) {
-  auto options =
-      SsrOptions::from_yaml(context.config, "tare planner config").without_semantics().with_sensor(context.sensor);
+  auto options = SsrOptions::from_yaml(context.config, "tare planner config", SsrOptions::tare(),
+                                       {.semantics = false, .memory = false, .regions = false})
+                     .with_sensor(context.sensor);
   // The reasoner only matches detection labels to the goal (one vocabulary); semantics stay off.
   auto reasoner = context.reasoner ? context.reasoner : reasoning::make_reasoner();
   return std::make_unique<SsrPolicy>(std::move(options), std::move(reasoner), context.seed, context.sensor,

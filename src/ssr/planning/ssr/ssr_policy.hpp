@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The SSR-ZSON planner (paper §III) as a planning::Policy, registered as `ssr`; with semantics off
-// it is the geometric TARE-style baseline `tare`. One control cycle:
+// it is the ablation `ssr_geometric`; with TARE's global layer (tare_subspaces.hpp) instead of the
+// paper's regions, no semantics and no coverage memory it is the `tare` baseline. One control cycle:
 //   every step:  occupancy + camera coverage from the lidar/pose, detections -> buffer -> relevance
 //                of new labels -> semantic cloud, coverage memory (§III-D); the stop decision
 //                (stop_decision.hpp, shared by every planner) takes the detections as evidence
 //                and stops at a believed target within reach; its stuck watchdog.
 //   each replan (at most every replan_period_s of observation time, or when the path ran out):
 //                the stop decision first (approach, budget, verification); else viewpoints in the local horizon (§III-C) ->
-//                two-stage screening -> regions scored, to-explore list, target region ->
+//                two-stage screening -> regions scored, to-explore list, target region (or, in
+//                `tare`, subspace statuses and the global tour's first exploring subspace) ->
 //                TSP tour from the robot through the final viewpoints, ending at the target
 //                region's anchor when that region is elsewhere -> path to the first tour stop;
 //                no viewpoint: path to the target region; nothing: nearest reachable frontier;
@@ -33,6 +35,7 @@
 #include "ssr/planning/ssr/room_beliefs.hpp"
 #include "ssr/planning/ssr/semantic_layer.hpp"
 #include "ssr/planning/ssr/ssr_options.hpp"
+#include "ssr/planning/ssr/tare_subspaces.hpp"
 #include "ssr/planning/ssr/tsp.hpp"
 #include "ssr/planning/ssr/viewpoints.hpp"
 
@@ -40,6 +43,14 @@ namespace ssr::planning::ssr_planner {
 
 /// What the current exploration goal is, so the next replan can decide whether to keep it.
 enum class GoalKind { kOther, kViewpoint, kRegion, kFrontier };
+
+/// The global layer's answer of one replan.
+struct GlobalChoice {
+  std::optional<mapping::RegionIndex> target;  ///< sub-region (or TARE subspace) to head for
+  std::optional<Vec2> anchor;                  ///< where to go to enter it
+  bool elsewhere = false;                      ///< the target is not where the robot is
+  std::string name;                            ///< for the command's reason
+};
 
 class SsrPolicy final : public Policy {
  public:
@@ -57,6 +68,7 @@ class SsrPolicy final : public Policy {
   const mapping::SubregionGrid& subregions() const { return subregions_; }
   const ViewpointSet& viewpoints() const { return viewpoints_; }
   const RegionPlanner& regions() const { return region_planner_; }
+  const TareSubspaces& subspaces() const { return subspaces_; }
   const std::string& mode() const { return mode_; }
   /// Room beliefs of this episode (room_lookahead); null when off or the target has no room facts.
   const RoomBeliefs* room_beliefs() const { return room_beliefs_.get(); }
@@ -79,6 +91,12 @@ class SsrPolicy final : public Policy {
   /// view_heading() of this cycle's final viewpoint at `p` (none if it is not one).
   std::optional<double> final_viewpoint_heading(const Vec2& p) const;
   std::optional<Command> keep_commitment(const std::optional<mapping::RegionIndex>& target, bool local_work);
+  /// The global layers: the paper's regions (region_planner.hpp) or TARE's subspaces.
+  GlobalChoice choose_region(const Vec2& robot, const Box2& horizon);
+  GlobalChoice choose_subspace(const Vec2& robot);
+  std::string global_name(const mapping::RegionIndex& target) const;
+  /// focus_target_region, which applies to sub-regions only.
+  bool focuses_on_target() const;
   void add_ms(const char* stage, std::chrono::steady_clock::time_point since);
   const ViewpointEvaluator& evaluator() const { return sweeping_ ? sweep_evaluator_ : evaluator_; }
   /// What S_sem-density counts: the cloud's object instances (density_over_instances) or its points.
@@ -104,6 +122,7 @@ class SsrPolicy final : public Policy {
   ViewpointEvaluator sweep_evaluator_;  ///< counts unseen surfaces too (camera sweep)
   bool sweeping_ = false;               ///< lidar exploration done, target not found: camera sweep
   RegionPlanner region_planner_;
+  TareSubspaces subspaces_;             ///< global_layer "subspaces": cells of local_horizon_size / 5
   std::unique_ptr<TspSolver> tsp_;
   mapping::DistanceField field_;
   mapping::DistanceField scratch_field_;
@@ -127,11 +146,12 @@ class SsrPolicy final : public Policy {
   PlannerStats stats_;
 };
 
-/// Factories for the registry: `ssr`, `ssr_paper` (§III as written, SsrOptions::paper()) and `tare`
-/// (= ssr with semantics off). A null config gives the defaults; a null reasoner makes the default
-/// `kb` one.
+/// Factories for the registry: `ssr`, `ssr_paper` (§III as written, SsrOptions::paper()),
+/// `ssr_geometric` (= ssr with semantics off) and `tare` (SsrOptions::tare()). A null config gives
+/// the defaults; a null reasoner makes the default `kb` one.
 std::unique_ptr<Policy> make_ssr_policy(const PolicyContext& context);
 std::unique_ptr<Policy> make_ssr_paper_policy(const PolicyContext& context);
+std::unique_ptr<Policy> make_ssr_geometric_policy(const PolicyContext& context);
 std::unique_ptr<Policy> make_tare_policy(const PolicyContext& context);
 
 }  // namespace ssr::planning::ssr_planner
