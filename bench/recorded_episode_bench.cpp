@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Planning time per cycle of `ssr` and `tare` on a recorded simulator episode in a large generated
+// Planning time per cycle of `ssr`, `ssr_geometric` and `tare` on a recorded simulator episode in a large generated
 // house (the planner issue's benchmark). Recording: the simulator (Embree lidar and depth camera,
 // noisy detector) runs `ssr` closed-loop and keeps every Observation. Measurement: a fresh planner
 // is fed the first half of the recording untimed (so its map, semantic cloud, regions and coverage
@@ -104,9 +104,11 @@ void run(benchmark::State& state, const char* planner) {
 }
 
 void BM_SsrRecordedLargeHouse(benchmark::State& state) { run(state, "ssr"); }
+void BM_SsrGeometricRecordedLargeHouse(benchmark::State& state) { run(state, "ssr_geometric"); }
 void BM_TareRecordedLargeHouse(benchmark::State& state) { run(state, "tare"); }
 
 BENCHMARK(BM_SsrRecordedLargeHouse)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SsrGeometricRecordedLargeHouse)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_TareRecordedLargeHouse)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
