@@ -11,6 +11,16 @@ target_include_directories(ssr_ros_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/commo
 target_link_libraries(ssr_ros_core PUBLIC ssr_planning)
 ssr_warnings(ssr_ros_core)
 
+# The simulator bridges' episode loop (both ROS versions), on the simulator's side.
+if(SSR_BUILD_SIM)
+  file(GLOB ros_bridge_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bridge_core/*.cpp)
+  add_library(ssr_ros_bridge_core STATIC ${ros_bridge_core_sources} ${PROJECT_SOURCE_DIR}/apps/ssrzson/reasoning_flags.cpp)
+  target_include_directories(ssr_ros_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bridge_core)
+  target_include_directories(ssr_ros_bridge_core PRIVATE ${PROJECT_SOURCE_DIR}/apps/ssrzson)
+  target_link_libraries(ssr_ros_bridge_core PUBLIC ssr_ros_core ssr_eval CLI11::CLI11)
+  ssr_warnings(ssr_ros_bridge_core)
+endif()
+
 if(SSR_WITH_ROS2)
   add_subdirectory(ros2)
 endif()
@@ -77,9 +87,8 @@ set_target_properties(ssrzson_ros PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 
 # The bridge links the simulator (ssr_eval).
 file(GLOB ros_bridge_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bridge/*.cpp)
-add_executable(ssrzson_sim_ros ${ros_bridge_sources} ${PROJECT_SOURCE_DIR}/apps/ssrzson/reasoning_flags.cpp)
-target_include_directories(ssrzson_sim_ros PRIVATE ${PROJECT_SOURCE_DIR}/apps/ssrzson)
-target_link_libraries(ssrzson_sim_ros PRIVATE ssr_ros_common ssr_rosbag ssr_eval CLI11::CLI11)
+add_executable(ssrzson_sim_ros ${ros_bridge_sources})
+target_link_libraries(ssrzson_sim_ros PRIVATE ssr_ros_common ssr_rosbag ssr_ros_bridge_core)
 ssr_warnings(ssrzson_sim_ros)
 set_target_properties(ssrzson_sim_ros PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -127,7 +127,8 @@ DetectionReadout read_detections(std::span<const DetectionView> detections,
     det.category = std::move(category);
     det.confidence = best->score;
     det.position = d.centre;
-    det.pixel_count = static_cast<int>(std::min<std::size_t>(d.source_points, 1u << 30));
+    det.pixel_count = d.source_points ? static_cast<int>(std::min<std::size_t>(*d.source_points, kUnknownSupportPixels))
+                                      : kUnknownSupportPixels;
     out.detections.push_back(det);
   }
   return out;

@@ -4,6 +4,7 @@
 // few header fields of its own message type into these (the bulk data is viewed, not copied), and
 // one set of readers validates them and says why a message is unusable.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -69,12 +70,16 @@ struct HypothesisView {
 };
 
 /// vision_msgs/Detection3D: its hypotheses, the bounding-box centre and (ROS 1 only) the number
-/// of source-cloud points.
+/// of source-cloud points; none where the message has no source cloud (ROS 2).
 struct DetectionView {
   std::vector<HypothesisView> hypotheses;
   Vec3 centre;
-  std::size_t source_points = 0;
+  std::optional<std::size_t> source_points;
 };
+
+/// Detection::pixel_count of a detection whose support the message does not carry: beyond any
+/// `large_pixels`, so the stop decision does not down-weight it as a small one.
+inline constexpr int kUnknownSupportPixels = 1 << 30;
 
 struct DetectionReadout {
   std::vector<Detection> detections;
@@ -87,7 +92,7 @@ struct DetectionReadout {
 std::string category_of(std::string_view class_id, const std::vector<std::string>& class_names);
 
 /// One ssr::Detection per detection: label and score of its best hypothesis, position = box
-/// centre, pixel_count = source-cloud points.
+/// centre, pixel_count = source-cloud points (kUnknownSupportPixels without a source cloud).
 DetectionReadout read_detections(std::span<const DetectionView> detections,
                                  const std::vector<std::string>& class_names);
 

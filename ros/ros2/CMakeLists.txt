@@ -60,6 +60,12 @@ target_link_libraries(ssrzson_ros2 PRIVATE ssr_ros2_common)
 ssr_warnings(ssrzson_ros2)
 set_target_properties(ssrzson_ros2 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+file(GLOB ros2_bridge_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bridge/*.cpp)
+add_executable(ssrzson_sim_ros2 ${ros2_bridge_sources})
+target_link_libraries(ssrzson_sim_ros2 PRIVATE ssr_ros2_common ssr_ros_bridge_core)
+ssr_warnings(ssrzson_sim_ros2)
+set_target_properties(ssrzson_sim_ros2 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
 if(SSR_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -30,9 +30,9 @@ def comparable(trajectory_file):
     return t
 
 
-def cli_run(out_dir):
+def cli_run(out_dir, extra=()):
     result = subprocess.run([os.environ["SSR_CLI"], "run", "--planner", PLANNER, "--figures-every", "0", "--out",
-                             out_dir] + EPISODE, capture_output=True, text=True, timeout=120)
+                             out_dir] + EPISODE + list(extra), capture_output=True, text=True, timeout=120)
     if result.returncode != 0:
         raise RuntimeError("ssrzson run failed:\n" + result.stderr)
     return result.stdout

@@ -18,6 +18,23 @@ TEST(NodeInputs, ClassIdsAreNamesOrIndices) {
   EXPECT_EQ(category_of("", names), "");
 }
 
+TEST(NodeInputs, ADetectionWithoutASourceCloudIsNotTakenForASmallOne) {
+  const std::vector<std::string> names{"chair"};
+  DetectionView ros1;  // ROS 1: a source cloud of 12 points, or an empty one
+  ros1.hypotheses = {{"chair", 0.9}};
+  ros1.source_points = 12;
+  DetectionView empty = ros1;
+  empty.source_points = 0;
+  DetectionView ros2 = ros1;  // ROS 2's Detection3D has no source cloud
+  ros2.source_points.reset();
+  const std::vector<DetectionView> views{ros1, empty, ros2};
+  const auto readout = read_detections(views, names);
+  ASSERT_EQ(readout.detections.size(), 3u);
+  EXPECT_EQ(readout.detections[0].pixel_count, 12);
+  EXPECT_EQ(readout.detections[1].pixel_count, 0);
+  EXPECT_EQ(readout.detections[2].pixel_count, kUnknownSupportPixels);
+}
+
 TEST(NodeInputs, TerrainPointsAboveTheThresholdAreUntraversable) {
   // x, y, z, intensity as float32, 16 bytes a point.
   const float points[3][4] = {{1, 2, 0, 0.4f}, {3, 4, 0, 0.6f}, {5, 6, 0, 0.5f}};

@@ -36,7 +36,7 @@ std::vector<rosio::DetectionView> detection_views(const msg::Detection3DArray& d
       view.hypotheses.push_back({h.hypothesis().class_id(), h.hypothesis().score()});
     const auto& c = d.bbox().center().position();
     view.centre = {c.x(), c.y(), c.z()};
-    out.push_back(std::move(view));  // ROS 2's Detection3D has no source cloud
+    out.push_back(std::move(view));  // ROS 2's Detection3D has no source cloud: support unknown
   }
   return out;
 }

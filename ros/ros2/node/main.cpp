@@ -32,7 +32,8 @@ Parameters  (a ros__parameters file under the node name ssrzson_ros2 or /**): pl
             set (list of key=value), backend (kb), llm_url, llm_model, world_frame (map), cycle_hz (2),
             lookahead_distance (4.0), lookahead_tolerance (0.3), class_names, lidar_offset ([x, y, z]),
             lidar_range (40), lidar_fov_deg (360), camera_range (10), camera_fov_deg (87), seed,
-            lockstep (false), geofence_polygon ([x0, y0, x1, y1, ...]) or geofence_radius with
+            lockstep (false), budget_cycles and budget_seconds (0: none; the step budget the planner
+            is told, as ssrzson run tells it), geofence_polygon ([x0, y0, x1, y1, ...]) or geofence_radius with
             geofence_centre ([x, y]), terrain_threshold (0.5), max_scan_points (500000),
             scan_qos (sensor_data | default), topics (map of role: topic name). See docs/ros2.md.
 Bad messages are dropped, counted on /ssr/status and warned about at most every 10 s; without a

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "params.hpp"
 
+#include <cmath>
+
 #include <utility>
 
 #include "ssr/core/config.hpp"
@@ -91,6 +93,10 @@ Ros2Settings read_ros2_settings(const std::vector<std::string>& files,
     if (max_points <= 0) throw Error("max_scan_points: must be > 0");
     s.max_scan_points = static_cast<std::size_t>(max_points);
     get(params, "lockstep", s.lockstep);
+    get(params, "budget_cycles", r.budget.cycles);
+    get(params, "budget_seconds", r.budget.seconds);
+    if (r.budget.cycles < 0) throw Error("budget_cycles: must be >= 0");
+    if (!(r.budget.seconds >= 0) || !std::isfinite(r.budget.seconds)) throw Error("budget_seconds: must be >= 0");
     std::string scan_qos = "sensor_data";
     get(params, "scan_qos", scan_qos);
     try {

@@ -11,6 +11,7 @@
 
 #include "dds.hpp"
 #include "node_settings.hpp"
+#include "ssr/planning/policy.hpp"
 
 namespace ssr::ros2 {
 
@@ -29,6 +30,7 @@ struct Ros2Settings {
   Topics topics;
   Qos scan_qos = Qos::kSensorData;  ///< scan_qos: rclcpp's SensorDataQoS by default
   std::optional<std::uint64_t> seed;  ///< seed; else the newest /ssr/seed, else 0
+  planning::EpisodeBudget budget;     ///< budget_cycles, budget_seconds: told to every episode's planner
 };
 
 /// `files` in order, then the `name:=value` overrides (values are YAML scalars or lists).

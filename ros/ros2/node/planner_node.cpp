@@ -89,6 +89,7 @@ PlannerNode::PlannerNode(Ros2Settings settings)
                [this](const msg::PointCloud2& m) {
                  core_.on_terrain(m.header().frame_id(), cloud_view(m));
                }) {
+  core_.set_budget(settings_.budget);
   const rosio::NodeSettings& s = core_.settings();
   info("planner '" + s.planner + "', " + std::to_string(s.class_names.size()) +
        " class names, world frame '" + s.world_frame + "', ROS_DOMAIN_ID " +

@@ -26,8 +26,12 @@ ssr_warnings(ssr_ros2_cyclone_client)
 set(ros2_test_env
     "SSR_ROS2_NODE=$<TARGET_FILE:ssrzson_ros2>"
     "SSR_ROS2_CLIENT=$<TARGET_FILE:ssr_ros2_cyclone_client>"
+    "SSR_SIM_ROS2=$<TARGET_FILE:ssrzson_sim_ros2>"
+    "SSR_CLI=$<TARGET_FILE:ssrzson>"
     "SSR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 foreach(mode interop malformed way_pose)
   add_test(NAME ros2.cyclone_${mode} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ros2_node.py ${mode})
   set_tests_properties(ros2.cyclone_${mode} PROPERTIES LABELS ros2 TIMEOUT 300 ENVIRONMENT "${ros2_test_env}")
 endforeach()
+add_test(NAME ros2.lockstep_equals_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ros2_lockstep.py)
+set_tests_properties(ros2.lockstep_equals_run PROPERTIES LABELS ros2 TIMEOUT 300 ENVIRONMENT "${ros2_test_env}")

@@ -13,26 +13,11 @@ import subprocess
 import sys
 import tempfile
 
-# Besides multicast discovery (the default of both), each is told to look for peers on 127.0.0.1:
-# Cyclone DDS through CYCLONEDDS_URI, Fast DDS through an XML profile with 127.0.0.1 as initial peer.
-FASTDDS = ('<?xml version="1.0" encoding="UTF-8" ?><profiles xmlns="http://www.eprosima.com/XMLSchemaRemote">'
-           '<participant profile_name="loopback" is_default_profile="true"><rtps><builtin><initialPeersList>'
-           '<locator><udpv4><address>127.0.0.1</address></udpv4></locator></initialPeersList></builtin></rtps>'
-           '</participant></profiles>')
-CYCLONE = ('<CycloneDDS><Domain id="any"><Discovery><Peers><Peer address="127.0.0.1"/></Peers>'
-           '<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>20</MaxAutoParticipantIndex>'
-           '</Discovery></Domain></CycloneDDS>')
-
+import ros2_env
 
 def main():
     mode = sys.argv[1]
-    env = dict(os.environ)
-    env["ROS_DOMAIN_ID"] = str(20 + os.getpid() % 200)
-    env["CYCLONEDDS_URI"] = CYCLONE
-    profile = tempfile.NamedTemporaryFile("w", suffix=".xml", delete=False)
-    profile.write(FASTDDS)
-    profile.close()
-    env["FASTRTPS_DEFAULT_PROFILES_FILE"] = profile.name
+    env, profile = ros2_env.private_domain()
     params = ["-p", "cycle_hz:=5"]
     if mode == "malformed":
         params += ["-p", "scan_qos:=default"]  # the 10 MB cloud is sent reliably
@@ -67,7 +52,7 @@ def main():
             print("FAIL: " + "; ".join(problems) + "\n---- ssrzson_ros2 output ----\n" + output[-6000:], file=sys.stderr)
             sys.exit(1)
         print(output[-1500:])
-    os.unlink(profile.name)
+    os.unlink(profile)
     print("1 passed, 0 failed")
 
 
