@@ -32,7 +32,7 @@ test-asan: deps
 	ctest --preset asan -LE '^(ros|ros2|python|browser|arm64|install|docs|slurm)$$'
 
 # One .deb per part in build/release (CPack DEB components, cmake/SsrPackage.cmake):
-# libssrzson-planner-dev, libssrzson-sim-dev, ssrzson, ssrzson-ros, python3-ssrzson.
+# libssrzson-planner-dev, libssrzson-sim-dev, ssrzson, ssrzson-ros, ssrzson-ros2, python3-ssrzson.
 package: build
 	cmake --build --preset release --target package
 

@@ -78,3 +78,9 @@ if(TARGET ssrzson_ros)
   endforeach()
   ssr_install_notices(ros ssrzson-ros)
 endif()
+
+# The ROS 2 node and bridge (plain DDS programs, no ROS 2 package layout needed): on PATH.
+if(TARGET ssrzson_ros2)
+  install(TARGETS ssrzson_ros2 ssrzson_sim_ros2 RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ros2)
+  ssr_install_notices(ros2 ssrzson-ros2)
+endif()

@@ -6,6 +6,7 @@
 #   libssrzson-sim-dev      the simulator's and harness's static libraries (ssr::sim, ssr::eval)
 #   ssrzson                 the ssrzson command (planners, simulator, benchmark), configs and data
 #   ssrzson-ros             ssrzson_ros and ssrzson_sim_ros, a ROS package with launch and RViz files
+#   ssrzson-ros2            ssrzson_ros2 and ssrzson_sim_ros2 (ROS 2 on Fast DDS)
 #   python3-ssrzson         the Python module ssrzson
 # Depends of the programs and the extension is computed by dpkg-shlibdeps; the -dev packages
 # depend on the -dev packages their CMake package finds (a planner user gets no simulator
@@ -55,6 +56,11 @@ if(TARGET ssrzson_ros)
               "ssrzson_ros runs the SSR-ZSON planner on a ROS 1 robot with the topics of CMU's TARE planner; ssrzson_sim_ros serves a simulated scene as a robot. A ROS package ssrzson with a launch file and an RViz configuration."
               "python3-roslaunch")
   list(APPEND CPACK_COMPONENTS_ALL ros)
+endif()
+if(TARGET ssrzson_ros2)
+  ssr_package(ros2 ssrzson-ros2 science "SSR-ZSON planner node for ROS 2 (ssrzson_ros2) and simulator bridge"
+              "ssrzson_ros2 runs the SSR-ZSON planner on a ROS 2 (Humble, Jazzy) robot over Fast DDS with ROS 2's wire conventions, without rclcpp; ssrzson_sim_ros2 serves a simulated scene as a ROS 2 robot.")
+  list(APPEND CPACK_COMPONENTS_ALL ros2)
 endif()
 if(TARGET _ssrzson)
   ssr_package(python python3-ssrzson python "SSR-ZSON for Python 3 (planners, reasoning, simulator)"

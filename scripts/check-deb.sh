@@ -9,13 +9,15 @@
 #   ssrzson                 the installed ssrzson --version and ssrzson demo in an empty directory
 #   ssrzson-ros             roslaunch ssrzson ssrzson.launch brings the node up; it takes an
 #                           instruction (rostopic pub) and says so on ssr/status (rostopic echo)
+#   ssrzson-ros2            ssrzson_ros2 and ssrzson_sim_ros2 from /usr/bin run a lockstep episode
+#                           over Fast DDS on a domain of their own
 #   python3-ssrzson         /usr/bin/python3 imports ssrzson from /usr and runs an episode
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$PWD
 version=$(sed -nE 's/^project\(ssrzson VERSION ([0-9.]+).*/\1/p' CMakeLists.txt)
 arch=$(dpkg --print-architecture)
-packages=(libssrzson-planner-dev libssrzson-sim-dev ssrzson ssrzson-ros python3-ssrzson)
+packages=(libssrzson-planner-dev libssrzson-sim-dev ssrzson ssrzson-ros ssrzson-ros2 python3-ssrzson)
 deb() { echo "$repo/build/release/${1}_${version}_${arch}.deb"; }
 for p in "${packages[@]}"; do
   [[ -f "$(deb "$p")" ]] || { echo "check-deb: $(deb "$p") not found; run make package first" >&2; exit 2; }
@@ -103,6 +105,18 @@ status=0
     { cat roslaunch.log status.log; fail "roslaunch ssrzson ssrzson.launch: the node did not take an instruction"; }
   kill "$roslaunch_pid"; wait "$roslaunch_pid" || true; roslaunch_pid=""
   echo "check-deb: roslaunch ssrzson ssrzson.launch: $(head -1 status.log | cut -c1-100)"
+
+  install_deb ssrzson-ros2
+  holds ssrzson-ros2 /usr/bin/ssrzson_ros2 /usr/bin/ssrzson_sim_ros2
+  export ROS_DOMAIN_ID=$(( 100 + $$ % 100 ))
+  ssrzson_ros2 --ros-args -p lockstep:=true -p scan_qos:=default > ros2-node.log 2>&1 &
+  ros2_pid=$!
+  timeout 120 ssrzson_sim_ros2 --scene "$repo/tests/data/scenes/two_rooms.json" --instruction "Where is the refrigerator?" \
+      --start 1.0,5.5,0.3 --seed 3 --max-steps 10 --lockstep > ros2-episode.log 2>&1 ||
+    { kill "$ros2_pid"; cat ros2-node.log ros2-episode.log; fail "ssrzson_sim_ros2 --lockstep with ssrzson_ros2 failed"; }
+  kill -INT "$ros2_pid"; wait "$ros2_pid" || true
+  grep -q "^outcome:" ros2-episode.log || { cat ros2-episode.log; fail "ssrzson_sim_ros2 printed no outcome"; }
+  echo "check-deb: ssrzson_sim_ros2 + ssrzson_ros2: $(grep '^outcome:' ros2-episode.log | cut -c1-80)"
 
   install_deb python3-ssrzson
   holds python3-ssrzson /usr/lib/python3/dist-packages/ssrzson/__init__.py /usr/lib/python3/dist-packages/ssrzson/_version.py

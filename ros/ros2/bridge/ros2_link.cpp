@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ros2_link.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -23,9 +24,12 @@ double seconds_since(Clock::time_point t) {
 
 class Ros2Link final : public rosio::RobotLink {
  public:
-  Ros2Link(const rosio::BridgeOptions& options, std::vector<std::string> class_names)
+  /// `latency_ms` collects, in lockstep, each step's wall time from publishing the scan to the
+  /// node's answer, minus the answer's planning_ms: what the node and DDS add to planning.
+  Ros2Link(const rosio::BridgeOptions& options, std::vector<std::string> class_names, std::vector<double>& latency_ms)
       : options_(options),
         class_names_(std::move(class_names)),
+        latency_ms_(latency_ms),
         participant_("ssrzson_sim_ros2"),
         odometry_(participant_, "/state_estimation_at_scan", Qos::kDefault),
         scan_(participant_, "/registered_scan", Qos::kDefault),
@@ -80,6 +84,7 @@ class Ros2Link final : public rosio::RobotLink {
     odometry_.write(make_odometry(obs.pose, obs.lidar_origin.z, options_.world_frame, "sensor", stamp));
     detections_.write(make_detections(obs.detections, class_names_, options_.world_frame, stamp, unknown));
     scan_.write(make_cloud(obs.lidar_world, options_.world_frame, stamp));
+    scan_written_ = Clock::now();
     if (unknown > 0 && !warned_unknown_) {
       warn(std::to_string(unknown) + " detections of categories the planner has no class id for");
       warned_unknown_ = true;
@@ -104,6 +109,7 @@ class Ros2Link final : public rosio::RobotLink {
         answer.planner = m.planner();
         answer.planning_ms = m.planning_ms();
         commands_.erase(commands_.begin(), std::next(it));
+        latency_ms_.push_back(1e3 * seconds_since(scan_written_) - answer.planning_ms);
         return answer;
       }
       if (seconds_since(begin) > options_.cycle_timeout_s) {
@@ -147,6 +153,8 @@ class Ros2Link final : public rosio::RobotLink {
 
   const rosio::BridgeOptions& options_;
   std::vector<std::string> class_names_;
+  std::vector<double>& latency_ms_;
+  Clock::time_point scan_written_;
   std::string instruction_text_;
   Mailbox mailbox_;
   Participant participant_;
@@ -170,9 +178,19 @@ class Ros2Link final : public rosio::RobotLink {
 
 eval::EpisodeRun run_ros2_bridge(const rosio::BridgeOptions& options) {
   if (!options.record.empty()) throw Error("--record: rosbag recording is ROS 1 only (ssrzson_sim_ros)");
-  return rosio::run_bridge(options, [&](const eval::Episode&, const std::vector<std::string>& class_names) {
-    return std::make_unique<Ros2Link>(options, class_names);
+  std::vector<double> latency_ms;
+  auto run = rosio::run_bridge(options, [&](const eval::Episode&, const std::vector<std::string>& class_names) {
+    return std::make_unique<Ros2Link>(options, class_names, latency_ms);
   });
+  if (!latency_ms.empty()) {
+    std::sort(latency_ms.begin(), latency_ms.end());
+    auto at = [&](double q) { return latency_ms[static_cast<std::size_t>(q * (latency_ms.size() - 1))]; };
+    std::fprintf(stderr,
+                 "[INFO] ssrzson_sim_ros2: the node's latency beyond planning (scan written to /ssr/command read), "
+                 "%zu steps: p50 %.2f ms, p95 %.2f ms, max %.2f ms\n",
+                 latency_ms.size(), at(0.5), at(0.95), latency_ms.back());
+  }
+  return run;
 }
 
 }  // namespace ssr::ros2
