@@ -114,6 +114,7 @@ class Ros1Link final : public RobotLink {
         for (const auto& p : m.path) answer.command.path.push_back({p.x, p.y});
         answer.command.stop = m.stop;
         answer.command.reason = msg::str(m.reason);
+        if (m.has_heading) answer.command.heading = m.heading;
         answer.planner = msg::str(m.planner);
         answer.planning_ms = m.planning_ms;
         answers_.commands.erase(answers_.commands.begin(), std::next(it));

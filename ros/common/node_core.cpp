@@ -298,6 +298,7 @@ void NodeCore::publish_cycle(const Stamp& stamp, const Observation& obs, const C
   report.stop = command.stop;
   report.reason = command.reason;
   report.planning_ms = ms;
+  report.heading = command.heading;
   out_.command(report);
   out_.path(stamp, command.path);
   if (cycle_log_) cycle_log_->push_back(format_cycle(stamp, command.stop, command.path, command.reason));

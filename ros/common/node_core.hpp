@@ -33,6 +33,7 @@ struct CommandReport {
   bool stop = false;
   std::string reason, mode;
   double planning_ms = 0;
+  std::optional<double> heading;  ///< Command::heading
 };
 
 /// What a front end publishes; NodeCore calls these.

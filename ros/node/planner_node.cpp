@@ -179,6 +179,8 @@ void PlannerNode::command(const CommandReport& r) {
   cmd.reason = msg::text(r.reason);
   cmd.mode = msg::text(r.mode);
   cmd.planning_ms = r.planning_ms;
+  cmd.has_heading = r.heading.has_value();
+  cmd.heading = r.heading.value_or(0.0);
   command_pub_.publish(cmd);
 }
 

@@ -12,6 +12,15 @@ SCENE = os.path.join(os.environ.get("SSR_SOURCE_DIR", "."), "tests/data/scenes/t
 EPISODE = ["--scene", SCENE, "--instruction", "Where is the refrigerator?", "--start", "1.0,5.5,0.3", "--seed", "3",
            "--max-steps", "40"]
 PLANNER = "ssr"
+# The narrow case: the 87 deg, 10 m depth camera as the point cloud sensor, so the planner gives
+# headings (Command::heading) that the robot must turn to; the node is told the same sensor.
+NARROW_RUN = ["--set", "lidar.enabled=false", "--set", "camera.point_cloud=true"]
+NARROW_SENSOR = {"lidar_fov_deg": 87, "lidar_range": 10}
+
+
+def heading_turns(trajectory):
+    """Steps that turned to a viewpoint's heading."""
+    return sum(1 for step in trajectory["steps"] if step["reason"].startswith("face the viewpoint's heading"))
 
 
 def outcome_lines(text):
@@ -38,10 +47,13 @@ def cli_run(out_dir, extra=()):
     return result.stdout
 
 
-def ros_run(out_dir, extra_bridge_args=(), ready=lambda: True):
+def ros_run(out_dir, extra_bridge_args=(), ready=lambda: True, node_params=None):
     """Node + bridge on the current master; the bridge starts once `ready()` (or after 10 s).
-    Returns the finished bridge and the still-running node."""
-    node = rt.Process([os.environ["SSR_ROS_NODE"], "__name:=ssrzson_ros", "_lockstep:=true", "_planner:=" + PLANNER])
+    `node_params` are more private parameters of the node. Returns the finished bridge and the
+    still-running node."""
+    params = ["_%s:=%s" % kv for kv in (node_params or {}).items()]
+    node = rt.Process([os.environ["SSR_ROS_NODE"], "__name:=ssrzson_ros", "_lockstep:=true", "_planner:=" + PLANNER]
+                      + params)
     rt.wait_for(ready, 10)
     bridge = rt.Process([os.environ["SSR_SIM_ROS"], "--lockstep", "--out", out_dir] + EPISODE + list(extra_bridge_args))
     try:

@@ -2,20 +2,24 @@
 # SPDX-License-Identifier: Apache-2.0
 """A lockstep ROS episode (ssrzson_sim_ros --lockstep + ssrzson_ros _lockstep:=true) equals
 `ssrzson run` for the same scene, seed and planner: the same outcome block and the same
-trajectory.json, step by step and bit for bit (timings aside)."""
+trajectory.json, step by step and bit for bit (timings aside). With `narrow`, the point cloud
+comes from the 87 deg camera, so the robot also turns to the headings of /ssr/command."""
 import os
 import shutil
+import sys
 
 import lockstep_episode as le
 import rostest_support as rt
 
 
 def main():
+    narrow = sys.argv[1:] == ["narrow"]
     work = le.temp_dir()
     try:
-        cli_text = le.cli_run(os.path.join(work, "cli"))
+        cli_text = le.cli_run(os.path.join(work, "cli"), le.NARROW_RUN if narrow else ())
         with rt.Master():
-            bridge, node = le.ros_run(os.path.join(work, "ros"))
+            bridge, node = le.ros_run(os.path.join(work, "ros"), le.NARROW_RUN if narrow else (),
+                                      node_params=le.NARROW_SENSOR if narrow else None)
             ros_text = bridge.stdout()
             node.stop()
         print("ssrzson run:\n" + cli_text + "\nssrzson_sim_ros --lockstep:\n" + ros_text)
@@ -26,6 +30,8 @@ def main():
         b = le.comparable(os.path.join(work, "ros", "trajectory.json"))
         if len(a["steps"]) < 5:
             rt.fail("the episode is too short to mean anything (%d steps)" % len(a["steps"]))
+        if narrow and le.heading_turns(a) == 0:
+            rt.fail("no step turned to a heading: the narrow case no longer tests headings")
         for i, (sa, sb) in enumerate(zip(a["steps"], b["steps"])):
             if sa != sb:
                 rt.fail("step %d differs:\n run: %s\n ros: %s" % (i, sa, sb))

@@ -106,6 +106,7 @@ class Ros2Link final : public rosio::RobotLink {
         for (const auto& p : m.path()) answer.command.path.push_back({p.x(), p.y()});
         answer.command.stop = m.stop();
         answer.command.reason = m.reason();
+        if (m.has_heading()) answer.command.heading = m.heading();
         answer.planner = m.planner();
         answer.planning_ms = m.planning_ms();
         commands_.erase(commands_.begin(), std::next(it));

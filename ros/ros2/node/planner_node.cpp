@@ -184,6 +184,8 @@ void PlannerNode::command(const rosio::CommandReport& r) {
   m.reason(r.reason);
   m.mode(r.mode);
   m.planning_ms(r.planning_ms);
+  m.has_heading(r.heading.has_value());
+  m.heading(r.heading.value_or(0.0));
   command_.write(m);
 }
 

@@ -19,3 +19,7 @@ string reason
 # the planner's mode ("explore", "approach", ...) and the wall time of Policy::step
 string mode
 float64 planning_ms
+
+# ssr::Command::heading: the yaw to face at the end of the path (rad, world frame), if has_heading
+bool has_heading
+float64 heading
