@@ -51,13 +51,6 @@ const char* out_of_range(const EpisodeResult& r) {
   return nullptr;
 }
 
-// The first-sight fields of a result line, by key.
-template <typename Outcome>
-auto first_sight_fields(Outcome& o) {
-  return std::array{std::pair{"first_true_sighting", &o.true_sighting}, std::pair{"first_near_goal", &o.near_goal},
-                    std::pair{"first_goal_room", &o.goal_room}};
-}
-
 }  // namespace
 
 const char* to_string(Termination t) {
@@ -140,7 +133,7 @@ std::string result_to_json_line(const EpisodeResult& r) {
   j["failure"] = to_string(o.failure);
   j["stopped_at"] = o.stopped_at;
   j["stopped_at_distance"] = o.stopped_at_distance;
-  for (const auto& [key, sight] : first_sight_fields(o)) {
+  for (const auto& [key, sight] : milestones_by_key(o)) {
     j[key] = sight->reached() ? Json{{"step", sight->step}, {"path_length", sight->path_length}} : Json(nullptr);
   }
   return j.dump(-1, ' ', false, Json::error_handler_t::replace);
@@ -187,7 +180,7 @@ EpisodeResult result_from_json_line(const std::string& line, const std::string& 
       o.failure = failure_class_from_string(j.at("failure").get<std::string>());
       o.stopped_at = j.at("stopped_at").get<std::string>();
       o.stopped_at_distance = j.at("stopped_at_distance").get<double>();
-      for (const auto& [key, sight] : first_sight_fields(o)) {
+      for (const auto& [key, sight] : milestones_by_key(o)) {
         const Json& v = j.at(key);
         if (v.is_null()) continue;
         sight->step = v.at("step").get<int>();

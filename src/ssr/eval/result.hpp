@@ -2,6 +2,7 @@
 #pragma once
 // The outcome of one planner on one episode: a line of DIR/episodes.jsonl. Self-contained (it
 // repeats the episode's fields) so reports, plots and paired comparisons need nothing else.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -46,6 +47,14 @@ struct EpisodeOutcome {
   FirstSight near_goal;              ///< first time within 2 m (geodesic) of a goal view point
   FirstSight goal_room;              ///< first time inside a room holding a goal instance
 };
+
+/// The three milestones of `t` (an EpisodeOutcome or a summary of them) under their keys in result
+/// lines and summary.json.
+template <typename T>
+auto milestones_by_key(T& t) {
+  return std::array{std::pair{"first_true_sighting", &t.true_sighting}, std::pair{"first_near_goal", &t.near_goal},
+                    std::pair{"first_goal_room", &t.goal_room}};
+}
 
 struct EpisodeResult {
   std::string planner;           ///< planner label as given to eval (name, or name@variant)

@@ -204,8 +204,7 @@ std::string summary_to_json(const std::vector<PlannerSummary>& summaries) {
     for (const auto& [f, count] : s.failures) failures[to_string(f)] = count;
     j["failures"] = failures;
     j["wrong_stopped_at"] = s.wrong_stopped_at;
-    for (const auto& [key, m] : {std::pair{"first_true_sighting", &s.true_sighting},
-                                 std::pair{"first_near_goal", &s.near_goal}, std::pair{"first_goal_room", &s.goal_room}}) {
+    for (const auto& [key, m] : milestones_by_key(s)) {
       j[key] = {{"reached", m->reached}, {"mean_step", m->mean_step}, {"mean_path_length", m->mean_path_length}};
     }
     planners.push_back(j);
