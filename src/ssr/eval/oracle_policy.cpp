@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <queue>
+#include <tuple>
 #include <unordered_set>
 
 #include "ssr/core/error.hpp"
@@ -93,14 +94,22 @@ std::optional<Vec2> OraclePolicy::best_discrete_step(const Pose2& pose) const {
     double f = 0;
   };
   auto h = [&](const Vec2& p) { return field_->distance(p) / robot.max_step; };
+  // A state is its kStateCell cell and heading; the set compares whole keys, so two states whose
+  // hashes collide stay apart.
   auto key = [&](const Vec2& p, int heading) {
-    const auto ix = static_cast<std::int64_t>(std::floor(p.x / kStateCell));
-    const auto iy = static_cast<std::int64_t>(std::floor(p.y / kStateCell));
-    return (ix * 73856093) ^ (iy * 19349663) ^ (static_cast<std::int64_t>(heading) * 83492791);
+    return std::tuple{static_cast<std::int64_t>(std::floor(p.x / kStateCell)),
+                      static_cast<std::int64_t>(std::floor(p.y / kStateCell)), heading};
+  };
+  using StateKey = decltype(key(Vec2{}, 0));
+  struct StateHash {
+    std::size_t operator()(const StateKey& k) const {
+      const auto [ix, iy, heading] = k;
+      return static_cast<std::size_t>((ix * 73856093) ^ (iy * 19349663) ^ (static_cast<std::int64_t>(heading) * 83492791));
+    }
   };
   auto worse = [](const Node& a, const Node& b) { return a.f > b.f; };
   std::priority_queue<Node, std::vector<Node>, decltype(worse)> open(worse);
-  std::unordered_set<std::int64_t> closed;
+  std::unordered_set<StateKey, StateHash> closed;
   open.push({pose, 0, 0, -1, h(pose.position())});
   std::optional<Node> nearest;
   for (int expanded = 0; !open.empty() && expanded < kMaxExpansions; ++expanded) {
