@@ -80,7 +80,7 @@ eval::EpisodeRun run_bridge(const BridgeOptions& options, const LinkFactory& mak
   r.stop_reason = stop_reason;
   r.invalid_commands = sim.robot().invalid_commands();
   r.metrics = sim.metrics();
-  r.outcome = sim.outcome();
+  r.outcome = sim.outcome(r.metrics);
   r.wall_s = seconds_since(wall_start);
   run.positions = sim.positions();
   run.final_pose = sim.pose();

@@ -95,7 +95,7 @@ TEST(EpisodeOutcome, AGiveUpStopIsClassifiedAsGivingUp) {
   Command give_up{{}, true, "no target left"};
   give_up.stop_kind = StopKind::kGiveUp;
   world.apply(give_up);
-  EXPECT_EQ(world.outcome().failure, FailureClass::kGaveUp);
+  EXPECT_EQ(world.outcome(world.metrics()).failure, FailureClass::kGaveUp);
 }
 
 TEST(EpisodeOutcome, FailureClassesRoundTripThroughResultLines) {

@@ -86,8 +86,8 @@ EpisodeMetrics EpisodeSimulator::metrics() const {
   return compute_metrics(trajectory, [this](const Vec2& p) { return goal_distance(p); }, options_.metrics);
 }
 
-EpisodeOutcome EpisodeSimulator::outcome() const {
-  return watch_.classify(metrics().success, termination(), gave_up_, trajectory_.positions);
+EpisodeOutcome EpisodeSimulator::outcome(const EpisodeMetrics& metrics) const {
+  return watch_.classify(metrics.success, termination(), gave_up_, trajectory_.positions);
 }
 
 }  // namespace ssr::eval

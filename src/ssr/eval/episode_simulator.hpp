@@ -55,8 +55,9 @@ class EpisodeSimulator {
   /// The episode's metrics so far (final once done()).
   EpisodeMetrics metrics() const;
   /// The ground-truth account of the episode so far (final once done()): failure class, what the
-  /// robot stopped at, first sightings (episode_outcome.hpp).
-  EpisodeOutcome outcome() const;
+  /// robot stopped at, first sightings (episode_outcome.hpp); `metrics` = metrics(), which the
+  /// caller has already computed.
+  EpisodeOutcome outcome(const EpisodeMetrics& metrics) const;
 
  private:
   const SceneTruth& truth_;

@@ -177,7 +177,7 @@ EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const Pl
   }
   r.invalid_commands = world.robot().invalid_commands();
   r.metrics = world.metrics();
-  r.outcome = world.outcome();
+  r.outcome = world.outcome(r.metrics);
   if (r.termination == Termination::kParseError) r.outcome.failure = FailureClass::kParseError;
   if (!episode.goal_view_points.empty()) apply_dataset_geodesic(episode, r);
   run.positions = world.positions();
