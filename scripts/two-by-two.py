@@ -6,10 +6,10 @@ semantics}, read from one `ssrzson eval` folder per cell. For each planner: SR a
 and what the lidar, perfect semantics and both are worth (paired SPL differences over the same
 episodes, 95 % house-bootstrap intervals); then `ssr` against every other planner in each cell.
 
-Each cell is NAME=DIR, NAME one of camera-realistic, camera-perfect, lidar-realistic,
-lidar-perfect; a folder may hold several result files (episodes.jsonl, episodes.jsonl.gz) whose
-planners are merged. --alias DIR:OLD=NEW renames a planner of one folder (a planner that ran under
-an older name).
+Each cell is NAME=DIR[,DIR...], NAME one of camera-realistic, camera-perfect, lidar-realistic,
+lidar-perfect; the planners of every folder of a cell (episodes.jsonl or episodes.jsonl.gz) are
+merged. --alias DIR:OLD=NEW renames a planner of one folder (a planner that ran under an older
+name).
 
   /usr/bin/python3 scripts/two-by-two.py camera-realistic=val-habitat camera-perfect=x-camera-perfect \\
       lidar-realistic=x-lidar-realistic lidar-perfect=x-lidar-perfect --alias val-habitat:tare=ssr_geometric
@@ -95,10 +95,15 @@ def main():
         aliases[os.path.normpath(folder)][old] = new
     cells = {}
     for c in args.cells:
-        name, sep, folder = c.partition("=")
-        if not sep or name not in CELLS:
-            hb.fail(f"{c}: expected NAME=DIR with NAME one of {', '.join(CELLS)}")
-        cells[name] = read_folder(folder, aliases[os.path.normpath(folder)])
+        name, sep, folders = c.partition("=")
+        if not sep or name not in CELLS or not folders:
+            hb.fail(f"{c}: expected NAME=DIR[,DIR...] with NAME one of {', '.join(CELLS)}")
+        cells[name] = {}
+        for folder in folders.split(","):
+            for planner, runs in read_folder(folder, aliases[os.path.normpath(folder)]).items():
+                if planner in cells[name]:
+                    hb.fail(f"{c}: planner '{planner}' is in more than one of its folders")
+                cells[name][planner] = runs
     missing = [c for c in CELLS if c not in cells]
     if missing:
         hb.fail(f"missing cells: {', '.join(missing)}")
