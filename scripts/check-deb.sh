@@ -113,7 +113,7 @@ status=0
   ros2_pid=$!
   timeout 120 ssrzson_sim_ros2 --scene "$repo/tests/data/scenes/two_rooms.json" --instruction "Where is the refrigerator?" \
       --start 1.0,5.5,0.3 --seed 3 --max-steps 10 --lockstep > ros2-episode.log 2>&1 ||
-    { kill "$ros2_pid"; cat ros2-node.log ros2-episode.log; fail "ssrzson_sim_ros2 --lockstep with ssrzson_ros2 failed"; }
+    { kill "$ros2_pid" 2>/dev/null || true; cat ros2-node.log ros2-episode.log; fail "ssrzson_sim_ros2 --lockstep with ssrzson_ros2 failed"; }
   kill -INT "$ros2_pid" 2>/dev/null || true; wait "$ros2_pid" || true
   grep -q "^outcome:" ros2-episode.log || { cat ros2-episode.log; fail "ssrzson_sim_ros2 printed no outcome"; }
   echo "check-deb: ssrzson_sim_ros2 + ssrzson_ros2: $(grep '^outcome:' ros2-episode.log | cut -c1-80)"
