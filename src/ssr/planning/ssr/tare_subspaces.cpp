@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
 #include "ssr/core/error.hpp"
 #include "ssr/planning/ssr/path_costs.hpp"
@@ -45,7 +44,7 @@ TareSubspaces::TareSubspaces(double cell_size, TareThresholds thresholds)
 
 void TareSubspaces::reset() {
   cells_.clear();
-  near_.clear();
+  at_.reset();
 }
 
 SubspaceStatus TareSubspaces::status(const mapping::RegionIndex& c) const {
@@ -62,22 +61,27 @@ int TareSubspaces::count(SubspaceStatus s) const {
   return static_cast<int>(std::count_if(cells_.begin(), cells_.end(), [s](const auto& kv) { return kv.second.status == s; }));
 }
 
-bool TareSubspaces::near(const mapping::RegionIndex& c) const {
-  return std::find(near_.begin(), near_.end(), c) != near_.end();
+namespace {
+
+constexpr int kHalf = TareSubspaces::kNeighbourhood / 2;
+
+bool within_half(const mapping::RegionIndex& centre, const mapping::RegionIndex& c) {
+  return std::abs(c.x - centre.x) <= kHalf && std::abs(c.y - centre.y) <= kHalf;
 }
 
+}  // namespace
+
+bool TareSubspaces::near(const mapping::RegionIndex& c) const { return at_ && within_half(*at_, c); }
+
 void TareSubspaces::update(const ViewpointSet& local, const Vec2& robot) {
-  const std::unordered_set<mapping::RegionIndex, mapping::RegionIndexHash> before(near_.begin(), near_.end());
-  near_.clear();
-  const auto at = cell_of(robot);
-  constexpr int kHalf = kNeighbourhood / 2;
+  const std::optional<mapping::RegionIndex> before = at_;
+  at_ = cell_of(robot);
   std::unordered_map<mapping::RegionIndex, SubspaceCounts, mapping::RegionIndexHash> counts;
-  for (int y = at.y - kHalf; y <= at.y + kHalf; ++y) {
-    for (int x = at.x - kHalf; x <= at.x + kHalf; ++x) {
+  for (int y = at_->y - kHalf; y <= at_->y + kHalf; ++y) {
+    for (int x = at_->x - kHalf; x <= at_->x + kHalf; ++x) {
       const mapping::RegionIndex c{x, y};
-      near_.push_back(c);
       counts[c];
-      if (!before.count(c)) ++cells_[c].visits;
+      if (!before || !within_half(*before, c)) ++cells_[c].visits;
     }
   }
 
@@ -102,14 +106,12 @@ void TareSubspaces::update(const ViewpointSet& local, const Vec2& robot) {
   // each was reachable when drawn).
   for (const auto& [c, best] : nearest) cells_[c].connection = best.second;
 
-  for (const auto& c : near_) {
-    const SubspaceCounts& n = counts[c];
+  for (const auto& [c, n] : counts) {
     const int reopen = std::max(1, static_cast<int>(std::ceil(thresholds_.reopen_share * n.candidates)));
     update_status(cells_[c], n, reopen, distance(robot, center(c)) < cell_size());
   }
-  const std::unordered_set<mapping::RegionIndex, mapping::RegionIndexHash> now(near_.begin(), near_.end());
   for (auto& [c, s] : cells_) {
-    if (s.almost_covered && !now.count(c)) {
+    if (s.almost_covered && !near(c)) {
       s.status = SubspaceStatus::kCovered;
       s.almost_covered = false;
     }

@@ -97,7 +97,7 @@ class TareSubspaces {
   mapping::SubregionGrid geometry_;  ///< index arithmetic only
   TareThresholds thresholds_;
   std::unordered_map<mapping::RegionIndex, Subspace, mapping::RegionIndexHash> cells_;
-  std::vector<mapping::RegionIndex> near_;  ///< the neighbourhood of the last update
+  std::optional<mapping::RegionIndex> at_;  ///< the robot's cell at the last update: its neighbourhood
 };
 
 }  // namespace ssr::planning::ssr_planner
