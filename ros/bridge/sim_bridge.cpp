@@ -97,45 +97,36 @@ class Ros1Link final : public RobotLink {
     }
   }
 
-  // Re-publishes the step while the planner answers without an episode (it had not seen the
-  // instruction yet).
-  PlannerAnswer await_answer(const Observation& obs, const Stamp& step) override {
-    const ros::Time stamp = ros_time(step);
-    const auto start = Clock::now();
-    auto published = Clock::now();
-    for (;;) {
-      ros::spinOnce();
-      const auto it = answers_.commands.find(stamp);
-      if (it != answers_.commands.end() &&
-          std::string_view(it->second.instruction) == episode_.instruction &&
-          !it->second.goal_category.empty()) {
-        const msg::PlannerCommand& m = it->second;
-        PlannerAnswer answer;
-        for (const auto& p : m.path) answer.command.path.push_back({p.x, p.y});
-        answer.command.stop = m.stop;
-        answer.command.reason = msg::str(m.reason);
-        if (m.has_heading) answer.command.heading = m.heading;
-        answer.planner = msg::str(m.planner);
-        answer.planning_ms = m.planning_ms;
-        answers_.commands.erase(answers_.commands.begin(), std::next(it));
-        return answer;
-      }
-      if (!ros::ok()) throw Error("interrupted while waiting for the planner");
-      if (seconds_since(start) > options_.cycle_timeout_s) {
-        throw Error(
-            "ssrzson_ros gave no ssr/command for step at t=" + std::to_string(stamp.toSec()) +
-            " within " + std::to_string(options_.cycle_timeout_s) +
-            " s (is it running with _lockstep:=true?)");
-      }
-      // An answer without an episode (the instruction was not there yet) asks for the step again
-      // soon; silence for a second means the step was lost to a connection still being made.
-      if (seconds_since(published) > (it != answers_.commands.end() ? 0.05 : 1.0)) {
-        answers_.commands.erase(stamp);
-        publish(obs, step);
-        published = Clock::now();
-      }
-      ros::WallDuration(0.0005).sleep();
+  std::optional<PlannerAnswer> poll_answer(const Stamp& step, bool& without_episode) override {
+    ros::WallDuration(0.0005).sleep();
+    ros::spinOnce();
+    if (!ros::ok()) throw Error("interrupted while waiting for the planner");
+    const auto it = answers_.commands.find(ros_time(step));
+    if (it == answers_.commands.end()) return std::nullopt;
+    if (std::string_view(it->second.instruction) != episode_.instruction || it->second.goal_category.empty()) {
+      without_episode = true;
+      return std::nullopt;
     }
+    const msg::PlannerCommand& m = it->second;
+    PlannerAnswer answer;
+    for (const auto& p : m.path) answer.command.path.push_back({p.x, p.y});
+    answer.command.stop = m.stop;
+    answer.command.reason = msg::str(m.reason);
+    if (m.has_heading) answer.command.heading = m.heading;
+    answer.planner = msg::str(m.planner);
+    answer.planning_ms = m.planning_ms;
+    answers_.commands.erase(answers_.commands.begin(), std::next(it));
+    return answer;
+  }
+
+  void resend(const Observation& obs, const Stamp& step, bool) override {
+    answers_.commands.erase(ros_time(step));
+    publish(obs, step);
+  }
+
+  std::string no_answer(const Stamp& step, double timeout_s) const override {
+    return "ssrzson_ros gave no ssr/command for step at t=" + std::to_string(ros_time(step).toSec()) + " within " +
+           std::to_string(timeout_s) + " s (is it running with _lockstep:=true?)";
   }
 
   // The robot heads for the newest /way_point; a stop once ssr/goal_reached is true.

@@ -23,6 +23,22 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// Lockstep: the node's answer to the step at `stamp`. An answer without an episode asks for the
+// step again soon; silence for a second means the step was lost to a connection still being made.
+PlannerAnswer await_answer(RobotLink& link, const Observation& obs, const Stamp& stamp, double timeout_s) {
+  const auto begin = Clock::now();
+  auto published = begin;
+  for (;;) {
+    bool without_episode = false;
+    if (auto answer = link.poll_answer(stamp, without_episode)) return *answer;
+    if (seconds_since(begin) > timeout_s) throw Error(link.no_answer(stamp, timeout_s));
+    if (seconds_since(published) > (without_episode ? 0.05 : 1.0)) {
+      link.resend(obs, stamp, !without_episode);
+      published = Clock::now();
+    }
+  }
+}
+
 }  // namespace
 
 Stamp step_stamp(int cycle, double period_s) {
@@ -58,7 +74,7 @@ eval::EpisodeRun run_bridge(const BridgeOptions& options, const LinkFactory& mak
     const Observation obs = sim.observe();
     const Stamp stamp = step_stamp(cycle, period);
     link->publish(obs, stamp);
-    const PlannerAnswer answer = options.lockstep ? link->await_answer(obs, stamp)
+    const PlannerAnswer answer = options.lockstep ? await_answer(*link, obs, stamp, options.cycle_timeout_s)
                                                   : link->follow_way_point(std::max(0.0, period - seconds_since(step_start)));
     stop_reason = answer.command.reason;
     if (!answer.planner.empty()) planner = answer.planner;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,15 @@ class RobotLink {
                      const planning::EpisodeBudget& budget) = 0;
   /// Publishes what the robot senses at `stamp`.
   virtual void publish(const Observation& obs, const Stamp& stamp) = 0;
-  /// Lockstep: the node's answer to the step published at `stamp` (re-publishing it as needed).
-  virtual PlannerAnswer await_answer(const Observation& obs, const Stamp& stamp) = 0;
+  /// Lockstep: runs the transport for about half a millisecond and returns the node's answer to
+  /// the step published at `stamp` if it has come; `without_episode` says the node answered it
+  /// without an episode (it had not seen the instruction yet). Throws ssr::Error when interrupted.
+  virtual std::optional<PlannerAnswer> poll_answer(const Stamp& stamp, bool& without_episode) = 0;
+  /// Lockstep: forgets what the node said to the step at `stamp` and publishes it again;
+  /// `after_silence` when the node said nothing (a sample lost while the connection was made).
+  virtual void resend(const Observation& obs, const Stamp& stamp, bool after_silence) = 0;
+  /// The error when no answer came within `timeout_s`.
+  virtual std::string no_answer(const Stamp& stamp, double timeout_s) const = 0;
   /// Real time: waits `seconds` of wall time, then the newest way point and goal_reached.
   virtual PlannerAnswer follow_way_point(double seconds) = 0;
   virtual void warn(const std::string& text) = 0;

@@ -91,43 +91,40 @@ class Ros2Link final : public rosio::RobotLink {
     }
   }
 
-  // Re-publishes the step while the node answers without an episode (the instruction was not
-  // there yet) and after a second of silence (a sample lost while matching).
-  rosio::PlannerAnswer await_answer(const Observation& obs, const rosio::Stamp& stamp) override {
-    const auto begin = Clock::now();
-    auto published = Clock::now();
-    for (;;) {
-      spin(0.0005);
-      const auto it = commands_.find(stamp);
-      if (it != commands_.end() && it->second.instruction() == instruction_text_ &&
-          !it->second.goal_category().empty()) {
-        const msg::PlannerCommand& m = it->second;
-        rosio::PlannerAnswer answer;
-        for (const auto& p : m.path()) answer.command.path.push_back({p.x(), p.y()});
-        answer.command.stop = m.stop();
-        answer.command.reason = m.reason();
-        if (m.has_heading()) answer.command.heading = m.heading();
-        answer.planner = m.planner();
-        answer.planning_ms = m.planning_ms();
-        commands_.erase(commands_.begin(), std::next(it));
-        latency_ms_.push_back(1e3 * seconds_since(scan_written_) - answer.planning_ms);
-        return answer;
-      }
-      if (seconds_since(begin) > options_.cycle_timeout_s) {
-        throw Error("ssrzson_ros2 gave no /ssr/command for the step at t=" + std::to_string(stamp.seconds()) +
-                    " within " + std::to_string(options_.cycle_timeout_s) + " s (is it running with -p lockstep:=true?)");
-      }
-      if (seconds_since(published) > (it != commands_.end() ? 0.05 : 1.0)) {
-        commands_.erase(stamp);
-        if (it == commands_.end()) {  // silence: maybe the instruction was lost while matching
-          msg::String instruction;
-          instruction.data(instruction_text_);
-          instruction_.write(instruction);
-        }
-        publish(obs, stamp);
-        published = Clock::now();
-      }
+  std::optional<rosio::PlannerAnswer> poll_answer(const rosio::Stamp& stamp, bool& without_episode) override {
+    spin(0.0005);
+    const auto it = commands_.find(stamp);
+    if (it == commands_.end()) return std::nullopt;
+    if (it->second.instruction() != instruction_text_ || it->second.goal_category().empty()) {
+      without_episode = true;
+      return std::nullopt;
     }
+    const msg::PlannerCommand& m = it->second;
+    rosio::PlannerAnswer answer;
+    for (const auto& p : m.path()) answer.command.path.push_back({p.x(), p.y()});
+    answer.command.stop = m.stop();
+    answer.command.reason = m.reason();
+    if (m.has_heading()) answer.command.heading = m.heading();
+    answer.planner = m.planner();
+    answer.planning_ms = m.planning_ms();
+    commands_.erase(commands_.begin(), std::next(it));
+    latency_ms_.push_back(1e3 * seconds_since(scan_written_) - answer.planning_ms);
+    return answer;
+  }
+
+  void resend(const Observation& obs, const rosio::Stamp& stamp, bool after_silence) override {
+    commands_.erase(stamp);
+    if (after_silence) {  // maybe the instruction was lost while matching
+      msg::String instruction;
+      instruction.data(instruction_text_);
+      instruction_.write(instruction);
+    }
+    publish(obs, stamp);
+  }
+
+  std::string no_answer(const rosio::Stamp& stamp, double timeout_s) const override {
+    return "ssrzson_ros2 gave no /ssr/command for the step at t=" + std::to_string(stamp.seconds()) + " within " +
+           std::to_string(timeout_s) + " s (is it running with -p lockstep:=true?)";
   }
 
   rosio::PlannerAnswer follow_way_point(double seconds) override {
