@@ -311,6 +311,52 @@ TEST(StopDecision, TheWatchdogMarksAVirtualObstacleAhead) {
   EXPECT_TRUE(replanning.update({0, 0}, path, grid, 0.18, 5, 0.3));
 }
 
+// A 360 deg scan from the robot to a ring of walls 1.5 m away: every ray crosses the cells
+// around the robot, the virtual obstacle's among them.
+void scan_all_around(mapping::OccupancyGrid& grid, const Vec2& robot) {
+  std::vector<Vec3> ring;
+  for (int i = 0; i < 360; ++i) {
+    const double a = i * M_PI / 180;
+    ring.push_back({robot.x + 1.5 * std::cos(a), robot.y + 1.5 * std::sin(a), 0.3});
+  }
+  grid.integrate({robot.x, robot.y, 0.3}, ring);
+}
+
+TEST(StopDecision, TheVirtualObstacleHoldsAgainstALidarUntilTheRobotLeaves) {
+  StopOptions o;
+  o.stuck_cycles = 5;
+  StopDecision s(o, nullptr, {}, {});
+  s.reset(Goal{"chair", "find a chair"});
+  mapping::OccupancyGrid grid;
+  grid.mark_free_disc({0, 0}, 2.0);
+  const std::vector<Vec2> path{{1, 0}};
+  const Vec2 ahead{0.38, 0};
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(s.stuck({0, 0}, path, grid, 0.18));
+  ASSERT_TRUE(s.stuck({0.05, 0}, path, grid, 0.18));
+  ASSERT_EQ(grid.state(grid.to_index(ahead)), mapping::CellState::kOccupied);
+  // Without holding, 12 scans clear it (the evidence a ray removes adds up).
+  mapping::OccupancyGrid unheld = grid;
+  for (int i = 0; i < 12; ++i) scan_all_around(unheld, {0.05, 0});
+  EXPECT_NE(unheld.state(unheld.to_index(ahead)), mapping::CellState::kOccupied);
+  // Held: after every scan, at the next plan, while the robot stays within stuck_distance.
+  EXPECT_EQ(s.held_obstacles(), 1u);
+  for (int i = 0; i < 12; ++i) {
+    scan_all_around(grid, {0.1, 0.05});
+    EXPECT_FALSE(s.stuck({0.1, 0.05}, {}, grid, 0.18));  // waiting, no path
+    EXPECT_EQ(grid.state(grid.to_index(ahead)), mapping::CellState::kOccupied) << "scan " << i;
+  }
+  // A turn in place restarts the window but keeps the obstacle.
+  s.turned_in_place();
+  scan_all_around(grid, {0.1, 0.05});
+  EXPECT_FALSE(s.stuck({0.1, 0.05}, {}, grid, 0.18));  // waiting, no path
+  EXPECT_EQ(grid.state(grid.to_index(ahead)), mapping::CellState::kOccupied);
+  // Gone 0.4 m (> stuck_distance 0.3): let go, and the lidar may clear it.
+  EXPECT_FALSE(s.stuck({-0.35, 0}, {{-1, 0}}, grid, 0.18));
+  EXPECT_EQ(s.held_obstacles(), 0u);
+  for (int i = 0; i < 12; ++i) scan_all_around(grid, {-0.35, 0});
+  EXPECT_NE(grid.state(grid.to_index(ahead)), mapping::CellState::kOccupied);
+}
+
 TEST(StopDecision, LookingAroundIsNotBeingStuck) {
   // The look-around's waypoint is a path the robot turns toward and never drives to: 25 turns
   // in place are no 5 stuck cycles.

@@ -73,16 +73,27 @@ bool StuckWatchdog::update(const Vec2& robot, const std::vector<Vec2>& path, map
     if (d <= res) continue;
     const Vec2 centre = robot + (w - robot) / d * (robot_radius + 1.5 * res);
     const CellIndex c = grid.to_index(centre);
+    Obstacle obstacle{robot, {}};
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const CellIndex v{c.x + dx, c.y + dy};
-        if (distance(grid.to_world(v), robot) > robot_radius + res / 2) grid.set_cell(v, mapping::CellState::kOccupied);
+        if (distance(grid.to_world(v), robot) <= robot_radius + res / 2) continue;
+        grid.set_cell(v, mapping::CellState::kOccupied);
+        obstacle.cells.push_back(v);
       }
     }
+    held_.push_back(std::move(obstacle));
     break;
   }
   recent_.clear();
   return true;
+}
+
+void StuckWatchdog::hold_obstacles(const Vec2& robot, mapping::OccupancyGrid& grid, double max_distance) {
+  std::erase_if(held_, [&](const Obstacle& o) { return distance(o.marked_at, robot) > max_distance; });
+  for (const auto& o : held_) {
+    for (const auto& c : o.cells) grid.set_cell(c, mapping::CellState::kOccupied);  // evidence back to full
+  }
 }
 
 StopDecision::StopDecision(StopOptions options, std::shared_ptr<reasoning::Reasoner> reasoner,
@@ -225,6 +236,7 @@ std::optional<Command> StopDecision::arrived(const Vec2& robot) {
 
 bool StopDecision::stuck(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
                          double robot_radius) {
+  watchdog_.hold_obstacles(robot, grid, options_.stuck_distance);
   if (mode_ == "look") {  // the last command turned the robot in place
     turned_in_place();
     return false;

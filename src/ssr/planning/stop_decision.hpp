@@ -68,14 +68,32 @@ StopOptions read_stop_options(ConfigReader& reader);
 /// next plan goes around it. A command to turn in place (the look-around, a viewpoint's heading,
 /// a planner's spin) restarts the window (StopDecision::turned_in_place): a discrete robot turns
 /// 30 deg per step without moving, and an obstacle marked then closes doorways that are open.
+/// The obstacle is held (hold_obstacles) while the robot stays within `distance` of where it was
+/// marked: a 360 deg lidar sees through the unseen blocker and would clear those cells within a
+/// few scans, and the next plan would lead into it again.
 class StuckWatchdog {
  public:
-  void reset() { recent_.clear(); }
+  /// A new episode: no window, no obstacle held.
+  void reset() {
+    recent_.clear();
+    held_.clear();
+  }
+  /// Turning in place is not being stuck: the window starts again; held obstacles stay.
+  void restart() { recent_.clear(); }
   bool update(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
               double robot_radius, int cycles, double distance);
+  /// Marks the held obstacles occupied again (after a scan), and lets go of those the robot has
+  /// left by more than `distance`.
+  void hold_obstacles(const Vec2& robot, mapping::OccupancyGrid& grid, double distance);
+  std::size_t held_count() const { return held_.size(); }
 
  private:
+  struct Obstacle {
+    Vec2 marked_at;
+    std::vector<CellIndex> cells;
+  };
   std::vector<Vec2> recent_;
+  std::vector<Obstacle> held_;
 };
 
 class StopDecision {
@@ -98,7 +116,9 @@ class StopDecision {
   Command final_command(const Pose2& pose, const mapping::OccupancyGrid& grid,
                         const mapping::DistanceField& field, const std::string& why);
   /// The planner told the robot to turn in place: not being stuck (StuckWatchdog).
-  void turned_in_place() { watchdog_.reset(); }
+  void turned_in_place() { watchdog_.restart(); }
+  /// Virtual obstacles the watchdog holds against the scans (StuckWatchdog::hold_obstacles).
+  std::size_t held_obstacles() const { return watchdog_.held_count(); }
   /// The planner has somewhere to go again: the next dead end may look around again.
   void keep_looking() { look_around_left_ = options_.look_around_turns; }
 
