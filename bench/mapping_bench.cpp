@@ -9,6 +9,7 @@
 #include "ssr/mapping/distance_field.hpp"
 #include "ssr/mapping/occupancy_grid.hpp"
 #include "ssr/mapping/path_planner.hpp"
+#include "ssr/mapping/voxel_filter.hpp"
 
 namespace {
 
@@ -40,6 +41,51 @@ ssr::PointCloud room_scan(const Vec3& origin, int n, std::uint64_t seed) {
   }
   return points;
 }
+
+// The same room seen by a 160 x 120 depth camera (79 deg across, 4:3 pixels) 0.88 m above the
+// floor, facing +x: 19 200 points in row-major order, as the simulator's depth image gives them.
+ssr::PointCloud depth_image_scan(const Vec3& origin) {
+  const int width = 160, height = 120;
+  const double f = (width / 2.0) / std::tan(79.0 / 2 * M_PI / 180.0);
+  ssr::PointCloud points;
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const Vec3 d{1.0, -(u + 0.5 - width / 2.0) / f, -(v + 0.5 - height / 2.0) / f};
+      double t = 1e9;
+      auto hit = [&](double o, double dv, double lo, double hi) {
+        if (dv > 0) t = std::min(t, (hi - o) / dv);
+        if (dv < 0) t = std::min(t, (lo - o) / dv);
+      };
+      hit(origin.x, d.x, -6.0, 6.0);
+      hit(origin.y, d.y, -5.0, 5.0);
+      hit(origin.z, d.z, 0.0, 2.6);
+      points.push_back(origin + d * t);
+    }
+  }
+  return points;
+}
+
+// Arg: occupancy.scan_voxel_size in mm (0 casts every pixel).
+void BM_IntegrateDepthImage(benchmark::State& state) {
+  const Vec3 origin{-3.0, 0.5, 0.88};
+  const auto scan = depth_image_scan(origin);
+  ssr::mapping::OccupancyOptions options;
+  options.scan_voxel_size = static_cast<double>(state.range(0)) / 1000;
+  OccupancyGrid grid(options);
+  std::size_t rays = grid.integrate(origin, scan).rays;
+  for (auto _ : state) benchmark::DoNotOptimize(rays = grid.integrate(origin, scan).rays);
+  state.counters["rays"] = static_cast<double>(rays);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(scan.size()));
+}
+BENCHMARK(BM_IntegrateDepthImage)->Arg(0)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+
+void BM_VoxelFilterDepthImage(benchmark::State& state) {
+  const auto scan = depth_image_scan({-3.0, 0.5, 0.88});
+  ssr::mapping::VoxelFilter filter;
+  for (auto _ : state) benchmark::DoNotOptimize(filter.filter(scan, 0.05).size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(scan.size()));
+}
+BENCHMARK(BM_VoxelFilterDepthImage)->Unit(benchmark::kMicrosecond);
 
 // A 30 x 30 m floor of 5 x 5 m rooms joined by 1 m doors, fully known.
 OccupancyGrid house_30m() {

@@ -137,6 +137,7 @@ occupancy:
   max_evidence: 6            # upper clamp of a cell's evidence
   min_evidence: -2           # lower clamp of a cell's evidence
   clear_height_tolerance: 0.02  # a miss clears an occupied cell only within this height of its hits [m]
+  scan_voxel_size: 0.0       # > 0: one point per cube of this side is cast as a ray (dense depth images); 0 casts every point [m]
 
 # --- spatiotemporal buffer of detections (§III-A) ---
 semantic_buffer:

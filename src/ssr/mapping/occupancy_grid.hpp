@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "ssr/core/geometry.hpp"
+#include "ssr/mapping/voxel_filter.hpp"
 
 namespace ssr::mapping {
 
@@ -61,6 +62,10 @@ struct OccupancyOptions {
   /// heights (e.g. a ray rising to a table's underside passes the next cell just below the top).
   /// Unknown cells there are still marked free.
   double contradiction_margin = 0.15;
+  /// Each scan keeps one point per cube of this side before its rays are cast (VoxelFilter);
+  /// 0 casts every point. At most a cell (cubes align with cells), every cell a surface covers
+  /// keeps a hit.
+  double scan_voxel_size = 0.0;
   bool is_valid(std::string* error) const;
   /// Inflation radius in metres (robot_radius + inflation_margin).
   double inflation_radius() const { return robot_radius + inflation_margin; }
@@ -74,6 +79,7 @@ struct FrontierCluster {
 /// What one call to integrate() did (for stats and tests).
 struct ScanUpdateStats {
   std::size_t points = 0;         ///< points given
+  std::size_t rays = 0;           ///< points left after the voxel filter (scan_voxel_size)
   std::size_t rejected = 0;       ///< non-finite points, skipped
   std::size_t hits = 0;           ///< points in the obstacle band within max_range
   std::size_t floor_returns = 0;  ///< points below the band
@@ -196,6 +202,7 @@ class OccupancyGrid {
     bool may_contradict;
   };
   std::vector<PendingMiss> pending_misses_;
+  VoxelFilter voxel_filter_;
   std::vector<CellIndex> inflation_disc_;  ///< offsets within the inflation radius
   int inflation_cells_ = 0;                ///< inflation radius rounded up to cells
   std::uint32_t scan_id_ = 0;

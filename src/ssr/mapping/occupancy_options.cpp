@@ -66,6 +66,9 @@ bool OccupancyOptions::is_valid(std::string* error) const {
     return bad("contradiction_margin must be in [0, 1] m, got " +
                std::to_string(contradiction_margin));
   }
+  if (!(scan_voxel_size >= 0.0 && scan_voxel_size <= 1.0)) {
+    return bad("scan_voxel_size must be in [0, 1] m, got " + std::to_string(scan_voxel_size));
+  }
   return true;
 }
 
@@ -84,6 +87,7 @@ OccupancyOptions read_occupancy_options(ConfigReader reader) {
   reader.get("min_evidence", o.min_evidence);
   reader.get("clear_height_tolerance", o.clear_height_tolerance);
   reader.get("contradiction_margin", o.contradiction_margin);
+  reader.get("scan_voxel_size", o.scan_voxel_size);
   reader.finish();
   std::string error;
   if (!o.is_valid(&error)) throw Error(reader.source() + ": " + reader.path("") + error);

@@ -114,10 +114,13 @@ void OccupancyGrid::apply_scan(ScanUpdateStats& stats) {
   touched_.clear();
 }
 
-ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec3> points) {
+ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec3> given) {
   if (!is_finite(origin)) throw Error("OccupancyGrid::integrate: sensor origin is not finite");
   ScanUpdateStats stats;
-  stats.points = points.size();
+  stats.points = given.size();
+  const std::span<const Vec3> points =
+      options_.scan_voxel_size > 0 ? voxel_filter_.filter(given, options_.scan_voxel_size) : given;
+  stats.rays = points.size();
   const double band_lo = options_.floor_z + options_.obstacle_min_z;
   const double band_hi = options_.floor_z + options_.obstacle_max_z;
   const double max_range = options_.max_range;

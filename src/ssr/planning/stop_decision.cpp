@@ -59,6 +59,13 @@ StopOptions read_stop_options(ConfigReader& reader) {
   return o;
 }
 
+namespace {
+// A virtual obstacle never covers the cells the robot stands on: its own next plan starts there.
+bool on_footprint(const mapping::OccupancyGrid& grid, const CellIndex& c, const Vec2& robot, double robot_radius) {
+  return distance(grid.to_world(c), robot) <= robot_radius + grid.resolution() / 2;
+}
+}  // namespace
+
 bool StuckWatchdog::update(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
                            double robot_radius, int cycles, double min_distance) {
   recent_.push_back(robot);
@@ -77,7 +84,7 @@ bool StuckWatchdog::update(const Vec2& robot, const std::vector<Vec2>& path, map
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const CellIndex v{c.x + dx, c.y + dy};
-        if (distance(grid.to_world(v), robot) <= robot_radius + res / 2) continue;
+        if (on_footprint(grid, v, robot, robot_radius)) continue;
         grid.set_cell(v, mapping::CellState::kOccupied);
         obstacle.cells.push_back(v);
       }
@@ -89,10 +96,14 @@ bool StuckWatchdog::update(const Vec2& robot, const std::vector<Vec2>& path, map
   return true;
 }
 
-void StuckWatchdog::hold_obstacles(const Vec2& robot, mapping::OccupancyGrid& grid, double max_distance) {
+void StuckWatchdog::hold_obstacles(const Vec2& robot, mapping::OccupancyGrid& grid, double robot_radius,
+                                   double max_distance) {
   std::erase_if(held_, [&](const Obstacle& o) { return distance(o.marked_at, robot) > max_distance; });
   for (const auto& o : held_) {
-    for (const auto& c : o.cells) grid.set_cell(c, mapping::CellState::kOccupied);  // evidence back to full
+    for (const auto& c : o.cells) {
+      if (on_footprint(grid, c, robot, robot_radius)) continue;
+      grid.set_cell(c, mapping::CellState::kOccupied);  // evidence back to full
+    }
   }
 }
 
@@ -236,7 +247,7 @@ std::optional<Command> StopDecision::arrived(const Vec2& robot) {
 
 bool StopDecision::stuck(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
                          double robot_radius) {
-  watchdog_.hold_obstacles(robot, grid, options_.stuck_distance);
+  watchdog_.hold_obstacles(robot, grid, robot_radius, options_.stuck_distance);
   if (mode_ == "look") {  // the last command turned the robot in place
     turned_in_place();
     return false;

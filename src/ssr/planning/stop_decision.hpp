@@ -82,9 +82,9 @@ class StuckWatchdog {
   void restart() { recent_.clear(); }
   bool update(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
               double robot_radius, int cycles, double distance);
-  /// Marks the held obstacles occupied again (after a scan), and lets go of those the robot has
-  /// left by more than `distance`.
-  void hold_obstacles(const Vec2& robot, mapping::OccupancyGrid& grid, double distance);
+  /// Marks the held obstacles occupied again (after a scan), but never under the robot's own
+  /// footprint, and lets go of those the robot has left by more than `distance`.
+  void hold_obstacles(const Vec2& robot, mapping::OccupancyGrid& grid, double robot_radius, double distance);
   std::size_t held_count() const { return held_.size(); }
 
  private:
