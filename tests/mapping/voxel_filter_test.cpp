@@ -37,6 +37,23 @@ TEST(VoxelFilter, NonFiniteAndFarPointsPassThrough) {
   EXPECT_EQ(f.filter(points, 0.05).size(), 5u);  // 21 bits at 5 cm reach 52 km, not 1e9 m
 }
 
+TEST(VoxelFilter, ATableThatGrowsKeepsEveryVoxelOnce) {
+  // 40 x 40 distinct cubes (the table starts with room for 512), each hit twice, and a NaN among
+  // them before and after it grows.
+  std::vector<Vec3> points{{NAN, 0, 0}};
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int i = 0; i < 40; ++i) {
+      for (int j = 0; j < 40; ++j) points.push_back({0.1 * i + 0.05, 0.1 * j + 0.05, 0.05 + 0.01 * pass});
+    }
+    points.push_back({0, NAN, 0});
+  }
+  VoxelFilter f;
+  const auto kept = f.filter(points, 0.1);
+  EXPECT_EQ(kept.size(), 1600u + 3u);
+  EXPECT_EQ(kept[1], (Vec3{0.05, 0.05, 0.05}));  // the first pass's point is at the centre
+  EXPECT_EQ(f.filter(points, 0.1).size(), 1603u);  // and again, on the grown table
+}
+
 TEST(VoxelFilter, TheKeptSetDoesNotDependOnOrder) {
   Rng rng(11);
   std::vector<Vec3> points;

@@ -52,7 +52,9 @@ VoxelFilter::Slot& VoxelFilter::slot_for(std::uint64_t key) {
 void VoxelFilter::grow() {
   slots_.assign(2 * slots_.size(), Slot{});
   stamp_ = 1;
-  for (std::uint32_t k = 0; k < kept_keys_.size(); ++k) slot_for(kept_keys_[k]) = {kept_keys_[k], k, stamp_};
+  for (std::uint32_t k = 0; k < kept_keys_.size(); ++k) {
+    if (kept_keys_[k] != kEmpty) slot_for(kept_keys_[k]) = {kept_keys_[k], k, stamp_};
+  }
 }
 
 std::span<const Vec3> VoxelFilter::filter(std::span<const Vec3> points, double leaf) {
@@ -69,7 +71,7 @@ std::span<const Vec3> VoxelFilter::filter(std::span<const Vec3> points, double l
     const std::uint64_t key = is_finite(p) ? voxel_key(p, leaf, centre) : kEmpty;
     if (key == kEmpty) {
       kept_.push_back(p);
-      kept_keys_.push_back(kEmpty);  // never looked up: a real key has its top bit clear
+      kept_keys_.push_back(kEmpty);  // passed through, never looked up
       continue;
     }
     if (key != last_key) {

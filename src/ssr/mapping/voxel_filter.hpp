@@ -5,8 +5,8 @@
 // result does not depend on the points' order. The kept point is a real return at a real height
 // (no centroid). Non-finite points pass through, for the grid to count them. Exploration stacks
 // downsample scans this way before mapping (the CMU exploration environment's terrain_analysis,
-// `scanVoxelSize`); here it bounds the rays a dense depth image casts: 19 200 pixels a frame, most
-// of them ending in a voxel that other pixels reach too.
+// `scanVoxelSize`); here it is for dense depth images (a 640 x 480 camera gives 307 200 points a
+// frame, the planner's map needs one ray per few centimetres of surface).
 #include <cstdint>
 #include <span>
 #include <vector>
