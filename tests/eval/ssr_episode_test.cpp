@@ -151,7 +151,7 @@ TEST(SsrEpisode, PaperPlannerRunsAsWritten) {
   std::printf("ssr_paper: %d/%d successes, mean SPL %.3f\n", t.success, t.episodes, t.spl / t.episodes);
   ASSERT_GT(t.episodes, 0);
   // Measured 1/2: since the watchdog holds its obstacles the first episode runs out of steps in a
-  // cluttered corner (9 stuck events against 5; it had succeeded at step 408 of 500).
+  // cluttered corner (it had succeeded at step 408 of 500, with 5 stuck events).
   EXPECT_GE(t.success, 1);
 }
 

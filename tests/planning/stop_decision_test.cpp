@@ -322,17 +322,20 @@ void scan_all_around(mapping::OccupancyGrid& grid, const Vec2& robot) {
   grid.integrate({robot.x, robot.y, 0.3}, ring);
 }
 
+// Stands still with a path until the watchdog marks its obstacle (stuck_cycles cycles).
+void get_stuck(StopDecision& s, mapping::OccupancyGrid& grid) {
+  const std::vector<Vec2> path{{1, 0}};
+  for (int i = 1; i < s.options().stuck_cycles; ++i) ASSERT_FALSE(s.stuck({0, 0}, path, grid, 0.18));
+  ASSERT_TRUE(s.stuck({0.05, 0}, path, grid, 0.18));
+}
+
 TEST(StopDecision, TheVirtualObstacleHoldsAgainstALidarUntilTheRobotLeaves) {
-  StopOptions o;
-  o.stuck_cycles = 5;
-  StopDecision s(o, nullptr, {}, {});
+  StopDecision s({}, nullptr, {}, {});  // stuck_cycles 20, stuck_distance 0.3
   s.reset(Goal{"chair", "find a chair"});
   mapping::OccupancyGrid grid;
   grid.mark_free_disc({0, 0}, 2.0);
-  const std::vector<Vec2> path{{1, 0}};
   const Vec2 ahead{0.38, 0};
-  for (int i = 0; i < 4; ++i) EXPECT_FALSE(s.stuck({0, 0}, path, grid, 0.18));
-  ASSERT_TRUE(s.stuck({0.05, 0}, path, grid, 0.18));
+  get_stuck(s, grid);
   ASSERT_EQ(grid.state(grid.to_index(ahead)), mapping::CellState::kOccupied);
   // Without holding, 12 scans clear it (the evidence a ray removes adds up).
   mapping::OccupancyGrid unheld = grid;
@@ -348,13 +351,32 @@ TEST(StopDecision, TheVirtualObstacleHoldsAgainstALidarUntilTheRobotLeaves) {
   // A turn in place restarts the window but keeps the obstacle.
   s.turned_in_place();
   scan_all_around(grid, {0.1, 0.05});
-  EXPECT_FALSE(s.stuck({0.1, 0.05}, {}, grid, 0.18));  // waiting, no path
+  EXPECT_FALSE(s.stuck({0.1, 0.05}, {}, grid, 0.18));
   EXPECT_EQ(grid.state(grid.to_index(ahead)), mapping::CellState::kOccupied);
   // Gone 0.4 m (> stuck_distance 0.3): let go, and the lidar may clear it.
   EXPECT_FALSE(s.stuck({-0.35, 0}, {{-1, 0}}, grid, 0.18));
   EXPECT_EQ(s.held_obstacles(), 0u);
   for (int i = 0; i < 12; ++i) scan_all_around(grid, {-0.35, 0});
   EXPECT_NE(grid.state(grid.to_index(ahead)), mapping::CellState::kOccupied);
+}
+
+TEST(StopDecision, TheVirtualObstacleIsHeldForStuckCyclesAtMost) {
+  // A robot that only turns in place behind its obstacle (the only way on, or a look-around)
+  // would hold it for ever: after stuck_cycles held cycles the scans decide again.
+  StopDecision s({}, nullptr, {}, {});
+  s.reset(Goal{"chair", "find a chair"});
+  mapping::OccupancyGrid grid;
+  grid.mark_free_disc({0, 0}, 2.0);
+  get_stuck(s, grid);
+  for (int i = 0; i < s.options().stuck_cycles; ++i) {
+    s.turned_in_place();
+    EXPECT_FALSE(s.stuck({0.05, 0}, {}, grid, 0.18));
+    ASSERT_EQ(s.held_obstacles(), 1u) << "cycle " << i;
+  }
+  EXPECT_FALSE(s.stuck({0.05, 0}, {}, grid, 0.18));
+  EXPECT_EQ(s.held_obstacles(), 0u);
+  for (int i = 0; i < 12; ++i) scan_all_around(grid, {0.05, 0});
+  EXPECT_NE(grid.state(grid.to_index({0.38, 0})), mapping::CellState::kOccupied);
 }
 
 TEST(StopDecision, LookingAroundIsNotBeingStuck) {

@@ -97,9 +97,12 @@ bool StuckWatchdog::update(const Vec2& robot, const std::vector<Vec2>& path, map
 }
 
 void StuckWatchdog::hold_obstacles(const Vec2& robot, mapping::OccupancyGrid& grid, double robot_radius,
-                                   double max_distance) {
-  std::erase_if(held_, [&](const Obstacle& o) { return distance(o.marked_at, robot) > max_distance; });
-  for (const auto& o : held_) {
+                                   int cycles, double max_distance) {
+  std::erase_if(held_, [&](const Obstacle& o) {
+    return o.held_cycles >= cycles || distance(o.marked_at, robot) > max_distance;
+  });
+  for (auto& o : held_) {
+    ++o.held_cycles;
     for (const auto& c : o.cells) {
       if (on_footprint(grid, c, robot, robot_radius)) continue;
       grid.set_cell(c, mapping::CellState::kOccupied);  // evidence back to full
@@ -247,7 +250,7 @@ std::optional<Command> StopDecision::arrived(const Vec2& robot) {
 
 bool StopDecision::stuck(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
                          double robot_radius) {
-  watchdog_.hold_obstacles(robot, grid, robot_radius, options_.stuck_distance);
+  watchdog_.hold_obstacles(robot, grid, robot_radius, options_.stuck_cycles, options_.stuck_distance);
   if (mode_ == "look") {  // the last command turned the robot in place
     turned_in_place();
     return false;

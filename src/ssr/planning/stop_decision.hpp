@@ -68,9 +68,11 @@ StopOptions read_stop_options(ConfigReader& reader);
 /// next plan goes around it. A command to turn in place (the look-around, a viewpoint's heading,
 /// a planner's spin) restarts the window (StopDecision::turned_in_place): a discrete robot turns
 /// 30 deg per step without moving, and an obstacle marked then closes doorways that are open.
-/// The obstacle is held (hold_obstacles) while the robot stays within `distance` of where it was
-/// marked: a 360 deg lidar sees through the unseen blocker and would clear those cells within a
-/// few scans, and the next plan would lead into it again.
+/// The obstacle is held (hold_obstacles) for `cycles` cycles while the robot stays within
+/// `distance` of where it was marked: a 360 deg lidar sees through the unseen blocker and would
+/// clear those cells within a few scans, before the robot has turned away, and the next plan would
+/// lead into it again. Not longer: where it closes the only way on, a robot turning in place behind
+/// it would hold it for ever.
 class StuckWatchdog {
  public:
   /// A new episode: no window, no obstacle held.
@@ -83,14 +85,17 @@ class StuckWatchdog {
   bool update(const Vec2& robot, const std::vector<Vec2>& path, mapping::OccupancyGrid& grid,
               double robot_radius, int cycles, double distance);
   /// Marks the held obstacles occupied again (after a scan), but never under the robot's own
-  /// footprint, and lets go of those the robot has left by more than `distance`.
-  void hold_obstacles(const Vec2& robot, mapping::OccupancyGrid& grid, double robot_radius, double distance);
+  /// footprint; lets go of those the robot has left by more than `distance` and of those held
+  /// for `cycles` calls.
+  void hold_obstacles(const Vec2& robot, mapping::OccupancyGrid& grid, double robot_radius, int cycles,
+                      double distance);
   std::size_t held_count() const { return held_.size(); }
 
  private:
   struct Obstacle {
     Vec2 marked_at;
     std::vector<CellIndex> cells;
+    int held_cycles = 0;
   };
   std::vector<Vec2> recent_;
   std::vector<Obstacle> held_;
