@@ -23,8 +23,7 @@ std::optional<double> voxel_index(double v, double inverse_leaf) {
 
 // The voxel of p packed into 63 bits, and its centre; kEmpty when p lies beyond what 21 bits per
 // axis hold (such a point passes: the grid decides what it means).
-std::uint64_t voxel_key(const Vec3& p, double leaf, Vec3& centre) {
-  const double inverse_leaf = 1.0 / leaf;
+std::uint64_t voxel_key(const Vec3& p, double leaf, double inverse_leaf, Vec3& centre) {
   const auto ix = voxel_index(p.x, inverse_leaf), iy = voxel_index(p.y, inverse_leaf),
              iz = voxel_index(p.z, inverse_leaf);
   if (!ix || !iy || !iz) return kEmpty;
@@ -64,11 +63,12 @@ std::span<const Vec3> VoxelFilter::filter(std::span<const Vec3> points, double l
     std::fill(slots_.begin(), slots_.end(), Slot{});
     stamp_ = 1;
   }
+  const double inverse_leaf = 1.0 / leaf;
   Vec3 centre;
   std::uint64_t last_key = kEmpty;  // scans come in sweep order: neighbours often share a voxel
   std::uint32_t last_kept = 0;
   for (const Vec3& p : points) {
-    const std::uint64_t key = is_finite(p) ? voxel_key(p, leaf, centre) : kEmpty;
+    const std::uint64_t key = is_finite(p) ? voxel_key(p, leaf, inverse_leaf, centre) : kEmpty;
     if (key == kEmpty) {
       kept_.push_back(p);
       kept_keys_.push_back(kEmpty);  // passed through, never looked up
@@ -76,16 +76,15 @@ std::span<const Vec3> VoxelFilter::filter(std::span<const Vec3> points, double l
     }
     if (key != last_key) {
       Slot& slot = slot_for(key);
+      last_key = key;
       if (slot.stamp != stamp_) {
         slot = {key, static_cast<std::uint32_t>(kept_.size()), stamp_};
+        last_kept = slot.kept;
         kept_.push_back(p);
         kept_keys_.push_back(key);
-        last_key = key;
-        last_kept = slot.kept;
-        if (2 * kept_keys_.size() > slots_.size()) grow();
+        if (2 * kept_keys_.size() > slots_.size()) grow();  // `slot` is not used after this
         continue;
       }
-      last_key = key;
       last_kept = slot.kept;
     }
     if (Vec3& held = kept_[last_kept]; nearer_centre(p, held, centre)) held = p;
