@@ -102,6 +102,8 @@ far_weight: 0.3              # ... falling to this at the camera's range
 small_pixels: 1024           # COCO "small" (32 x 32 px of 640 x 480): weight small_weight ...
 large_pixels: 9216           # ... rising to 1 at COCO "large" (96 x 96 px)
 small_weight: 0.4
+frame_pixels: 307200         # pixels of the frame detections are counted in (640 x 480)
+truncation_share: 0.3        # a candidate that should fill a larger share s of the frame (truncated) counts a miss only this/s
 direction_bins: 8            # viewing-direction sectors around a candidate
 bin_cap: 2.5                 # |evidence| one direction can contribute
 confusion_weight: 1.0        # look-alike prior: -w ln(1 + min(1, sum of look-alike rates))
@@ -118,6 +120,7 @@ verify_views: 3              # frames with it in view at the verification spot, 
 verify_timeout_cycles: 60    # a verification not decided by then decides on what it has
 budget_reserve_cycles: 20    # go to the best-supported candidate this many cycles before the budget needs it
 budget_min_belief: 0.3       # ... (and at the end of the ladder) if it is at least this likely
+rejected_min_belief: 0.05    # ... else the best rejected candidate at least this likely (1: never; a stop there cannot score less than giving up)
 stuck_cycles: 20             # no stuck_distance of motion with a path for this long: virtual obstacle, goal given up
 stuck_distance: 0.3          # [m]
 look_around_turns: 12        # frontiers left but none reachable: turn in place this many cycles first

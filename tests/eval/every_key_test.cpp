@@ -58,6 +58,8 @@ const std::map<std::string, std::string> kHandPicked = {
     {"detector.confusion_occlusion_gain", "20"},
     {"search_distance", "3"},
     {"occupancy.max_range", "2"},
+    {"rejected_min_belief", "1"},
+    {"ssr.confirm_belief", "0.99"},
     {"occupancy.obstacle_min_z", "0.6"},
     {"tsp_max_iterations", "0"},
     {"screening_threshold", "0.5"},

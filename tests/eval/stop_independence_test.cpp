@@ -18,10 +18,10 @@ std::vector<double> numbers(const planning::StopOptions& o) {
   return {g.success_distance, g.stop_margin, g.confidence_threshold, g.merge_radius, double(g.give_up_cycles),
           g.close_look_distance, e.prior_log_odds, e.hit_log_odds, e.other_log_odds, e.look_alike_log_odds,
           e.miss_log_odds, e.other_label_radius, e.near_distance, e.far_weight, e.small_pixels, e.large_pixels,
-          e.small_weight, double(e.direction_bins), e.bin_cap, e.confusion_weight, e.context_weight,
+          e.small_weight, e.frame_pixels, e.truncation_share, double(e.direction_bins), e.bin_cap, e.confusion_weight, e.context_weight,
           e.context_neutral, e.context_radius, o.confirm_belief, o.reject_belief, o.reconsider_margin,
           double(o.verify_sightings), o.verify_distance, double(o.verify_views), double(o.verify_timeout_cycles),
-          double(o.budget_reserve_cycles), o.budget_min_belief, double(o.stuck_cycles), o.stuck_distance,
+          double(o.budget_reserve_cycles), o.budget_min_belief, o.rejected_min_belief, double(o.stuck_cycles), o.stuck_distance,
           double(o.look_around_turns)};
 }
 

@@ -10,7 +10,7 @@ namespace ssr::planning::ssr_planner {
 namespace {
 
 // Flat keys of SsrOptions; update with the struct (the test then checks configs/ssr.yaml lists them).
-constexpr std::size_t kSsrKeyCount = 94;
+constexpr std::size_t kSsrKeyCount = 97;
 
 std::string load_error(const std::string& yaml) {
   try {
@@ -103,6 +103,7 @@ TEST(SsrOptions, ShippedConfigEqualsTheDefaults) {
   EXPECT_EQ(o.stop.verify_timeout_cycles, d.stop.verify_timeout_cycles);
   EXPECT_EQ(o.stop.budget_reserve_cycles, d.stop.budget_reserve_cycles);
   EXPECT_EQ(o.stop.budget_min_belief, d.stop.budget_min_belief);
+  EXPECT_EQ(o.stop.rejected_min_belief, d.stop.rejected_min_belief);
   EXPECT_EQ(o.stop.stuck_distance, d.stop.stuck_distance);
   EXPECT_EQ(o.stop.goal.close_look_distance, d.stop.goal.close_look_distance);
   EXPECT_EQ(o.stop.evidence.prior_log_odds, d.stop.evidence.prior_log_odds);
@@ -116,6 +117,8 @@ TEST(SsrOptions, ShippedConfigEqualsTheDefaults) {
   EXPECT_EQ(o.stop.evidence.small_pixels, d.stop.evidence.small_pixels);
   EXPECT_EQ(o.stop.evidence.large_pixels, d.stop.evidence.large_pixels);
   EXPECT_EQ(o.stop.evidence.small_weight, d.stop.evidence.small_weight);
+  EXPECT_EQ(o.stop.evidence.frame_pixels, d.stop.evidence.frame_pixels);
+  EXPECT_EQ(o.stop.evidence.truncation_share, d.stop.evidence.truncation_share);
   EXPECT_EQ(o.stop.evidence.direction_bins, d.stop.evidence.direction_bins);
   EXPECT_EQ(o.stop.evidence.bin_cap, d.stop.evidence.bin_cap);
   EXPECT_EQ(o.stop.evidence.confusion_weight, d.stop.evidence.confusion_weight);

@@ -463,8 +463,9 @@ TEST(SsrPolicy, VerifiesASingleSightingThenRejectsItOnALook) {
 
 // A look-alike: from afar a laundry hamper reads "toilet", from within 2.5 m "laundry_hamper" (a
 // look-alike of a toilet in the knowledge base). The stop decision of every planner looks again
-// from close by and rejects it, with or without a sink beside it; a real toilet (it stays "toilet"
-// up close) is approached and the robot stops there, as found.
+// from close by and rejects it, with or without a sink beside it, and explores on: it never stops
+// there as the goal, only (the house explored, no other candidate) as the last resort; a real
+// toilet (it stays "toilet" up close) is approached and the robot stops there, as found.
 struct LookAlikeRun {
   RunResult run;
   long long rejected = 0;  ///< candidates_rejected
@@ -496,8 +497,11 @@ TEST(SsrPolicy, TheStopDecisionRejectsALookAlikeUpCloseInEveryPlanner) {
     for (const bool sink : {false, true}) {
       const LookAlikeRun fooled = run_look_alike(planner, keys, sink, "laundry_hamper");
       EXPECT_GE(fooled.rejected, 1) << planner << " sink " << sink;
-      EXPECT_FALSE(fooled.run.stopped && distance(fooled.run.final_pose.position(), object) <= 1.0)
-          << planner << " sink " << sink << ": " << fooled.run.reason;
+      EXPECT_EQ(fooled.run.reason.find("goal reached"), std::string::npos) << planner << " sink " << sink;
+      if (fooled.run.stopped && distance(fooled.run.final_pose.position(), object) <= 1.0) {
+        EXPECT_EQ(fooled.run.reason.find("best candidate reached"), 0u) << planner << " sink " << sink << ": "
+                                                                        << fooled.run.reason;
+      }
     }
     const RunResult real = run_look_alike(planner, keys, true, "").run;
     EXPECT_TRUE(real.stopped && distance(real.final_pose.position(), object) <= 1.0) << planner << ": " << real.reason;

@@ -103,6 +103,23 @@ TEST(TargetEvidence, AFrameThatShouldHaveSeenItAndDidNotCountsAgainst) {
   EXPECT_EQ(e.candidates()[0].misses, 2);
 }
 
+TEST(TargetEvidence, AMissOfACandidateThatShouldFillTheFrameCountsLess) {
+  auto e = evidence();
+  e.reset("sofa");
+  const auto grid = open_floor();
+  // From 2 m it fills 0.3 of the 640 x 480 frame: 0.3 · 2² = 1.2 of the frame at 1 m.
+  e.observe(frame({0, 0, 0}, {det("sofa", 0.9, {2, 0}, 92160)}), grid, 0);
+  EXPECT_NEAR(e.candidates()[0].share_at_1m, 1.2, 1e-12);
+  EXPECT_NEAR(e.truncation_weight(e.candidates()[0], 2.0), 1.0, 1e-12);
+  // From 1 m it should fill 1.2 frames: truncated, a miss counts 0.3 / 1.2 = 0.25 of 1.2.
+  e.observe(frame({1, 0, 0}, {}), grid, 1);
+  EXPECT_NEAR(e.candidates()[0].log_odds, kHit - 1.2 * 0.25, 1e-12);
+  // From 2 m again: in full.
+  e.observe(frame({0, 0, 0}, {}), grid, 2);
+  EXPECT_NEAR(e.candidates()[0].log_odds, kHit - 1.2 * 0.25 - 1.2, 1e-12);
+  EXPECT_EQ(e.candidates()[0].misses, 2);
+}
+
 TEST(TargetEvidence, AnotherLabelOnTheCandidateCountsAgainstMoreForALookAlike) {
   const auto grid = open_floor();
   auto plain = evidence();
@@ -270,6 +287,42 @@ TEST(StopDecision, ACandidateIsRejectedAtRejectBelief) {
     for (int i = 0; i < 3; ++i) s.observe(frame({0, 0, 0}, {}), grid);  // 1.26 - 3.6: belief 0.088
     EXPECT_EQ(s.evidence().candidates()[0].rejected, std::string(yaml) == "{}") << yaml;  // 0.2, 0.05
   }
+}
+
+TEST(StopDecision, AtTheEndOfTheLadderARejectedCandidateBeatsGivingUp) {
+  for (const char* yaml : {"{}", "rejected_min_belief: 0.1"}) {
+    auto s = decision_from(yaml);
+    s.reset({"chair", "a chair"});
+    const auto grid = open_floor();
+    s.observe(frame({0, 0, 0}, {det("chair", 0.9, {1, 0})}), grid);
+    for (int i = 0; i < 3; ++i) s.observe(frame({0, 0, 0}, {}), grid);  // rejected at belief 0.088
+    ASSERT_TRUE(s.evidence().candidates()[0].rejected);
+    const auto c = s.final_command({-2, 0, 0}, grid, field_from(grid, {-2, 0}), "explored");
+    if (std::string(yaml) == "{}") {  // 0.088 >= 0.05: go there
+      EXPECT_FALSE(c.stop);
+      EXPECT_EQ(s.mode(), "last_candidate");
+      EXPECT_NE(c.reason.find("nothing left to explore: best candidate chair, belief 0.09"), std::string::npos)
+          << c.reason;
+    } else {  // 0.088 < 0.1
+      EXPECT_EQ(c.stop_kind, StopKind::kGiveUp) << yaml;
+    }
+  }
+}
+
+TEST(StopDecision, ARejectedLastCandidateWithoutAPathEndsInGivingUp) {
+  auto s = decision_from("give_up_cycles: 1");
+  s.reset({"chair", "a chair"});
+  const auto grid = open_floor();
+  s.observe(frame({0, 0, 0}, {det("chair", 0.9, {1, 0})}), grid);
+  for (int i = 0; i < 3; ++i) s.observe(frame({0, 0, 0}, {}), grid);
+  mapping::OccupancyGrid elsewhere;
+  elsewhere.mark_free_disc({-10, 0}, 1.0);
+  const auto field = field_from(elsewhere, {-10, 0});
+  // No path to it: the robot gives up, and the candidate is nobody's last resort any more, even
+  // where a path would now be found (without that, a planner asked again would try it for ever).
+  EXPECT_EQ(s.final_command({-10, 0, 0}, elsewhere, field, "explored").stop_kind, StopKind::kGiveUp);
+  EXPECT_EQ(s.final_command({-2, 0, 0}, grid, field_from(grid, {-2, 0}), "explored").stop_kind, StopKind::kGiveUp);
+  EXPECT_EQ(s.counters().count("last_candidate_plans"), 0u);
 }
 
 TEST(StopDecision, AVerificationThatOutlastsItsTimeoutDecidesOnWhatItHas) {

@@ -31,6 +31,7 @@ bool StopOptions::is_valid(std::string* error) const {
   if (verify_timeout_cycles < verify_views) return fail("verify_timeout_cycles must be >= verify_views");
   if (budget_reserve_cycles < 0) return fail("budget_reserve_cycles must be >= 0");
   if (!(budget_min_belief >= 0 && budget_min_belief <= 1)) return fail("budget_min_belief must be in [0, 1]");
+  if (!(rejected_min_belief >= 0 && rejected_min_belief <= 1)) return fail("rejected_min_belief must be in [0, 1]");
   if (stuck_cycles < 2) return fail("stuck_cycles must be >= 2");
   if (!(stuck_distance > 0 && stuck_distance <= 5)) return fail("stuck_distance must be in (0, 5] m");
   if (look_around_turns < 0) return fail("look_around_turns must be >= 0");
@@ -50,6 +51,7 @@ StopOptions read_stop_options(ConfigReader& reader) {
   reader.get("verify_timeout_cycles", o.verify_timeout_cycles);
   reader.get("budget_reserve_cycles", o.budget_reserve_cycles);
   reader.get("budget_min_belief", o.budget_min_belief);
+  reader.get("rejected_min_belief", o.rejected_min_belief);
   reader.get("stuck_cycles", o.stuck_cycles);
   reader.get("stuck_distance", o.stuck_distance);
   reader.get("look_around_turns", o.look_around_turns);
@@ -133,6 +135,7 @@ void StopDecision::reset(const Goal& goal) {
   verification_.reset();
   heading_for_.reset();
   final_.reset();
+  unreachable_.clear();
   no_path_cycles_ = 0;
   look_around_left_ = options_.look_around_turns;
   mode_.clear();
@@ -163,6 +166,12 @@ bool StopDecision::doubtful(const TargetCandidate& c) const {
 
 void StopDecision::reject(std::size_t i, const char* counter) {
   auto& c = evidence_.candidate(i);
+  if (c.rejected) {  // a rejected candidate as the last resort, and no path to it
+    if (unreachable_.size() <= i) unreachable_.resize(i + 1, false);
+    unreachable_[i] = true;
+    if (final_ == i) final_.reset();
+    return;
+  }
   c.rejected = true;
   c.rejected_at = c.log_odds;
   ++counters_["candidates_rejected"];
@@ -200,13 +209,18 @@ std::optional<std::size_t> StopDecision::nearest_trusted(const Vec2& robot) cons
 }
 
 std::optional<std::size_t> StopDecision::best_supported() const {
-  std::optional<std::size_t> best;
-  for (std::size_t i = 0; i < evidence_.candidates().size(); ++i) {
-    const auto& c = evidence_.candidates()[i];
-    if (c.rejected || c.belief() < options_.budget_min_belief) continue;
-    if (!best || c.log_odds > evidence_.candidates()[*best].log_odds) best = i;
-  }
-  return best;
+  auto best_of = [&](bool rejected, double min_belief) {
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < evidence_.candidates().size(); ++i) {
+      const auto& c = evidence_.candidates()[i];
+      if (c.rejected != rejected || c.belief() < min_belief) continue;
+      if (rejected && i < unreachable_.size() && unreachable_[i]) continue;
+      if (!best || c.log_odds > evidence_.candidates()[*best].log_odds) best = i;
+    }
+    return best;
+  };
+  if (const auto best = best_of(false, options_.budget_min_belief)) return best;
+  return best_of(true, options_.rejected_min_belief);
 }
 
 std::optional<Vec2> StopDecision::target() const {

@@ -11,7 +11,9 @@
 //                  view of a doubtful candidate (under way, or within verify_distance);
 //   last_resort()  when exploration has nowhere to go: verify any doubtful candidate, else look
 //                  around (frontiers left but none reachable); then the planner's camera sweep;
-//   final_command() nothing left: the best-supported candidate if it has support, else give up.
+//   final_command() nothing left: the best-supported candidate if it has support (else the best
+//                  rejected one, rejected_min_belief), else give up: a stop anywhere cannot score
+//                  less than giving up, and a target rejected on misses may be the goal.
 // Beliefs: >= confirm_belief trusted; <= reject_belief rejected (remembered; trusted again only
 // when new evidence lifts its log-odds reconsider_margin above where it was rejected); between:
 // doubtful, worth a verification view (a cell within close_look_distance, from a viewing
@@ -51,6 +53,7 @@ struct StopOptions {
   int verify_timeout_cycles = 60;   ///< a verification not decided by then decides on what it has
   int budget_reserve_cycles = 20;   ///< go to the best candidate this many cycles before it is needed
   double budget_min_belief = 0.3;   ///< ... or at the end of the ladder, if it is at least this likely
+  double rejected_min_belief = 0.05;  ///< else the best rejected candidate this likely (1: never)
   int stuck_cycles = 20;            ///< no stuck_distance of motion with a path for this long: stuck
   double stuck_distance = 0.3;      ///< m
   int look_around_turns = 12;       ///< frontiers left, none reachable: turn this many cycles first
@@ -177,6 +180,7 @@ class StopDecision {
   std::optional<Verification> verification_;
   std::optional<std::size_t> heading_for_;  ///< candidate of the last approach / budget command
   std::optional<std::size_t> final_;        ///< the budget's or the ladder's last candidate
+  std::vector<bool> unreachable_;           ///< rejected candidates that found no path as final_
   int no_path_cycles_ = 0;
   int look_around_left_ = 0;
   std::string mode_;

@@ -45,6 +45,8 @@ bool EvidenceOptions::is_valid(std::string* error) const {
   if (!(small_pixels > 0 && large_pixels > small_pixels && std::isfinite(large_pixels)))
     return fail("small_pixels must be > 0 and large_pixels > small_pixels");
   if (!in_range(small_weight, 0, 1)) return fail("small_weight must be in [0, 1]");
+  if (!in_range(frame_pixels, 1, 1e9)) return fail("frame_pixels must be in [1, 1e9]");
+  if (!in_range(truncation_share, 0, 1) || truncation_share == 0) return fail("truncation_share must be in (0, 1]");
   if (direction_bins < 1 || direction_bins > 64) return fail("direction_bins must be in [1, 64]");
   if (!in_range(bin_cap, 0, 20) || bin_cap == 0) return fail("bin_cap must be in (0, 20]");
   if (!in_range(confusion_weight, 0, 10)) return fail("confusion_weight must be in [0, 10]");
@@ -67,6 +69,8 @@ EvidenceOptions read_evidence_options(ConfigReader& reader) {
   reader.get("small_pixels", o.small_pixels);
   reader.get("large_pixels", o.large_pixels);
   reader.get("small_weight", o.small_weight);
+  reader.get("frame_pixels", o.frame_pixels);
+  reader.get("truncation_share", o.truncation_share);
   reader.get("direction_bins", o.direction_bins);
   reader.get("bin_cap", o.bin_cap);
   reader.get("confusion_weight", o.confusion_weight);
@@ -148,6 +152,11 @@ double TargetEvidence::detection_weight(double confidence, double distance, int 
     g = options_.small_weight + t * (1.0 - options_.small_weight);
   }
   return std::clamp(confidence, 0.0, 1.0) * distance_weight(distance) * g;
+}
+
+double TargetEvidence::truncation_weight(const TargetCandidate& c, double d) const {
+  const double share = c.share_at_1m / std::max(d * d, 1e-6);
+  return share > options_.truncation_share ? options_.truncation_share / share : 1.0;
 }
 
 double TargetEvidence::context_term(std::optional<double> r) const {
@@ -243,6 +252,7 @@ void TargetEvidence::observe(const Observation& obs, const mapping::OccupancyGri
   const Vec2 robot = obs.pose.position();
   // The strongest weight per candidate and frame: one frame is one vote, however many boxes.
   std::vector<double> hit(candidates_.size(), 0.0);
+  std::vector<double> share(candidates_.size(), 0.0);
   std::vector<std::pair<double, std::string>> other(candidates_.size(), {0.0, ""});
   for (const auto& d : obs.detections) {
     if (!(d.confidence >= rule_.confidence_threshold) || !is_finite(d.position)) continue;
@@ -255,6 +265,7 @@ void TargetEvidence::observe(const Observation& obs, const mapping::OccupancyGri
         c.bins.assign(static_cast<std::size_t>(options_.direction_bins), 0.0);
         candidates_.push_back(std::move(c));
         hit.push_back(0.0);
+        share.push_back(0.0);
         other.push_back({0.0, ""});
         i = candidates_.size() - 1;
       }
@@ -262,6 +273,8 @@ void TargetEvidence::observe(const Observation& obs, const mapping::OccupancyGri
       c.position = (c.position * c.weight + p * d.confidence) / (c.weight + d.confidence);
       c.weight += d.confidence;
       hit[*i] = std::max(hit[*i], w);
+      const double r = distance(robot, p);
+      share[*i] = std::max(share[*i], d.pixel_count / options_.frame_pixels * r * r);
       continue;
     }
     if (reasoner_ && reasoner_->is_meaningless(d.category)) continue;
@@ -275,10 +288,12 @@ void TargetEvidence::observe(const Observation& obs, const mapping::OccupancyGri
     auto& c = candidates_[i];
     if (hit[i] > 0) {
       add(c, robot, options_.hit_log_odds * hit[i]);
+      c.share_at_1m = std::max(c.share_at_1m, share[i]);
       ++c.detections;
       c.last_cycle = cycle;
     } else if (in_view(obs.pose, c.position, grid)) {
-      add(c, robot, -options_.miss_log_odds * distance_weight(distance(robot, c.position)));
+      const double d = distance(robot, c.position);
+      add(c, robot, -options_.miss_log_odds * distance_weight(d) * truncation_weight(c, d));
       ++c.misses;
     }
     if (other[i].first > 0) {

@@ -11,8 +11,12 @@
 //               +hit_log_odds · w        a detection labelled as the target,
 //               -other_log_odds · w      a detection of another category on it (look-alikes of
 //                                        the target: -look_alike_log_odds · w instead),
-//               -miss_log_odds · f(d)    no target detection although the candidate was in the
-//                                        camera's field of view and range, unoccluded on the map.
+//               -miss_log_odds · f(d) · t no target detection although the candidate was in the
+//                                        camera's field of view and range, unoccluded on the map;
+//                                        t = min(1, truncation_share / s), s the share of the frame
+//                                        the candidate should fill from here (its largest detection,
+//                                        scaled by distance²): a view filled by a large object
+//                                        truncates it, and detectors miss truncated objects.
 //             w = confidence · f(d) · g(pixels); f falls from 1 within near_distance to far_weight
 //             at the camera's range; g rises from small_weight at small_pixels to 1 at
 //             large_pixels. Clamping per direction makes repeated views from one side (whose
@@ -56,6 +60,8 @@ struct EvidenceOptions {
   double small_pixels = 1024;        ///< COCO "small": 32 x 32 px (a 640 x 480 frame)
   double large_pixels = 9216;        ///< COCO "large": from 96 x 96 px
   double small_weight = 0.4;         ///< weight of a detection of small_pixels or fewer
+  double frame_pixels = 307200;      ///< pixels of the frame detections are counted in (640 x 480)
+  double truncation_share = 0.3;     ///< a candidate filling more of the frame counts misses less
   int direction_bins = 8;            ///< viewing-direction sectors around a candidate
   double bin_cap = 2.5;              ///< |evidence| one direction can contribute (log-odds)
   double confusion_weight = 1.0;     ///< scales the look-alike prior
@@ -83,6 +89,7 @@ struct TargetCandidate {
   int detections = 0;          ///< frames with a target detection of it
   int other_votes = 0;         ///< frames with another category on it
   int misses = 0;              ///< frames that should have seen it and did not
+  double share_at_1m = 0;      ///< largest frame share of a detection times distance² [m²]
   int last_cycle = -1;         ///< last frame with a target detection
   double context = 0;          ///< the bounded context term
   double log_odds = 0;         ///< the belief L
@@ -126,6 +133,8 @@ class TargetEvidence {
   /// Weight of a detection: confidence · f(distance) · g(pixels).
   double detection_weight(double confidence, double distance, int pixels) const;
   double distance_weight(double distance) const;
+  /// How much a miss of `c` from `distance` counts: min(1, truncation_share / expected share).
+  double truncation_weight(const TargetCandidate& c, double distance) const;
   /// The context term for a strongest neighbour relevance `r` (nullopt: no neighbour seen).
   double context_term(std::optional<double> r) const;
 
