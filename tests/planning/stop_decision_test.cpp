@@ -118,6 +118,14 @@ TEST(TargetEvidence, AMissOfACandidateThatShouldFillTheFrameCountsLess) {
   e.observe(frame({0, 0, 0}, {}), grid, 2);
   EXPECT_NEAR(e.candidates()[0].log_odds, kHit - 1.2 * 0.25 - 1.2, 1e-12);
   EXPECT_EQ(e.candidates()[0].misses, 2);
+  // A detection that reports more pixels than the frame holds (a ROS 2 detection carries no
+  // support) says nothing about size: a miss from close by counts in full.
+  auto unknown = evidence();
+  unknown.reset("sofa");
+  unknown.observe(frame({0, 0, 0}, {det("sofa", 0.9, {2, 0}, 1 << 30)}), grid, 0);
+  EXPECT_DOUBLE_EQ(unknown.candidates()[0].share_at_1m, 0.0);
+  unknown.observe(frame({1, 0, 0}, {}), grid, 1);
+  EXPECT_NEAR(unknown.candidates()[0].log_odds, kHit - 1.2, 1e-12);
 }
 
 TEST(TargetEvidence, AnotherLabelOnTheCandidateCountsAgainstMoreForALookAlike) {

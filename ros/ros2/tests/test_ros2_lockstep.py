@@ -17,8 +17,9 @@ import lockstep_episode as le  # noqa: E402  (the episode and comparisons of the
 
 STEP_PERIOD_S = 0.5  # the simulator's default step period (eval/run_options.hpp)
 # ROS 2's vision_msgs/Detection3D has no source cloud, so the node cannot know a detection's pixel
-# support (it does not down-weight any, node_inputs.hpp); `ssrzson run` is told the same.
-NO_SUPPORT_WEIGHT = "small_weight=1"
+# support (it does not down-weight any, node_inputs.hpp, nor judge its size by it); `ssrzson run` is
+# told the same: no small-object weight, and a frame so large that no object fills it.
+NO_SUPPORT = ["small_weight=1", "frame_pixels=1000000000"]
 
 
 def fail(message, *logs):
@@ -33,12 +34,12 @@ def main():
     work = tempfile.mkdtemp(prefix="ssr-ros2-lockstep-")
     max_steps = int(le.EPISODE[le.EPISODE.index("--max-steps") + 1])
     try:
-        cli_text = le.cli_run(os.path.join(work, "cli"), ["--set", "%s.%s" % (le.PLANNER, NO_SUPPORT_WEIGHT)])
+        cli_text = le.cli_run(os.path.join(work, "cli"), ["--set"] + ["%s.%s" % (le.PLANNER, s) for s in NO_SUPPORT])
         with tempfile.TemporaryFile() as node_log:
             # The budget `ssrzson run` tells its planner (the bridge cannot set a ROS 2 node's parameters).
             node = subprocess.Popen([os.environ["SSR_ROS2_NODE"], "--ros-args", "-p", "lockstep:=true",
                                      "-p", "planner:=" + le.PLANNER, "-p", "scan_qos:=default",
-                                     "-p", "set:=[%s]" % NO_SUPPORT_WEIGHT,
+                                     "-p", "set:=[%s]" % ",".join(NO_SUPPORT),
                                      "-p", "budget_cycles:=%d" % max_steps,
                                      "-p", "budget_seconds:=%g" % (max_steps * STEP_PERIOD_S)],
                                     stdout=node_log, stderr=node_log, env=env)

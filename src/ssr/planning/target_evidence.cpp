@@ -273,8 +273,12 @@ void TargetEvidence::observe(const Observation& obs, const mapping::OccupancyGri
       c.position = (c.position * c.weight + p * d.confidence) / (c.weight + d.confidence);
       c.weight += d.confidence;
       hit[*i] = std::max(hit[*i], w);
-      const double r = distance(robot, p);
-      share[*i] = std::max(share[*i], d.pixel_count / options_.frame_pixels * r * r);
+      // More pixels than the frame holds: a count in other units, or none (a ROS 2 detection
+      // carries no support), which says nothing about the object's size.
+      if (d.pixel_count <= options_.frame_pixels) {
+        const double r = distance(robot, p);
+        share[*i] = std::max(share[*i], d.pixel_count / options_.frame_pixels * r * r);
+      }
       continue;
     }
     if (reasoner_ && reasoner_->is_meaningless(d.category)) continue;

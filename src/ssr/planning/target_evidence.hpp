@@ -15,8 +15,9 @@
 //                                        camera's field of view and range, unoccluded on the map;
 //                                        t = min(1, truncation_share / s), s the share of the frame
 //                                        the candidate should fill from here (its largest detection,
-//                                        scaled by distance²): a view filled by a large object
-//                                        truncates it, and detectors miss truncated objects.
+//                                        scaled by distance²; detections reporting more pixels
+//                                        than frame_pixels do not count): a view filled by a
+//                                        large object truncates it, and detectors miss those.
 //             w = confidence · f(d) · g(pixels); f falls from 1 within near_distance to far_weight
 //             at the camera's range; g rises from small_weight at small_pixels to 1 at
 //             large_pixels. Clamping per direction makes repeated views from one side (whose
