@@ -135,7 +135,6 @@ void StopDecision::reset(const Goal& goal) {
   verification_.reset();
   heading_for_.reset();
   final_.reset();
-  unreachable_.clear();
   no_path_cycles_ = 0;
   look_around_left_ = options_.look_around_turns;
   mode_.clear();
@@ -166,12 +165,6 @@ bool StopDecision::doubtful(const TargetCandidate& c) const {
 
 void StopDecision::reject(std::size_t i, const char* counter) {
   auto& c = evidence_.candidate(i);
-  if (c.rejected) {  // a rejected candidate as the last resort, and no path to it
-    if (unreachable_.size() <= i) unreachable_.resize(i + 1, false);
-    unreachable_[i] = true;
-    if (final_ == i) final_.reset();
-    return;
-  }
   c.rejected = true;
   c.rejected_at = c.log_odds;
   ++counters_["candidates_rejected"];
@@ -214,7 +207,7 @@ std::optional<std::size_t> StopDecision::best_supported() const {
     for (std::size_t i = 0; i < evidence_.candidates().size(); ++i) {
       const auto& c = evidence_.candidates()[i];
       if (c.rejected != rejected || c.belief() < min_belief) continue;
-      if (rejected && i < unreachable_.size() && unreachable_[i]) continue;
+      if (rejected && c.unreachable) continue;  // a reconsidered candidate counts again
       if (!best || c.log_odds > evidence_.candidates()[*best].log_odds) best = i;
     }
     return best;
@@ -304,7 +297,12 @@ std::optional<Command> StopDecision::go_to(std::size_t i, const Vec2& robot, con
   }
   if (++no_path_cycles_ >= options_.goal.give_up_cycles) {
     no_path_cycles_ = 0;
-    reject(i, "targets_abandoned");
+    if (!c.rejected) {
+      reject(i, "targets_abandoned");
+    } else {  // a rejected candidate as the last resort: dropped for good
+      evidence_.candidate(i).unreachable = true;
+      if (final_ == i) final_.reset();
+    }
   }
   return std::nullopt;
 }

@@ -180,7 +180,6 @@ class StopDecision {
   std::optional<Verification> verification_;
   std::optional<std::size_t> heading_for_;  ///< candidate of the last approach / budget command
   std::optional<std::size_t> final_;        ///< the budget's or the ladder's last candidate
-  std::vector<bool> unreachable_;           ///< rejected candidates that found no path as final_
   int no_path_cycles_ = 0;
   int look_around_left_ = 0;
   std::string mode_;

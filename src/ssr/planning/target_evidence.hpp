@@ -100,6 +100,8 @@ struct TargetCandidate {
   /// trusted again only when L exceeds rejected_at by the stop decision's reconsider margin.
   bool rejected = false;
   double rejected_at = 0;
+  /// Set by the stop decision: rejected, and no path to it when it was the last resort.
+  bool unreachable = false;
   double belief() const;       ///< 1 / (1 + e^-L)
   int directions() const;      ///< viewing directions with a target detection
 };
