@@ -297,13 +297,18 @@ TEST(StopDecision, ACandidateIsRejectedAtRejectBelief) {
   }
 }
 
+// A chair seen once from 1 m, then missed three times in plain view: 1.26 - 3.6, belief 0.088.
+void see_a_chair_then_miss_it(StopDecision& s, const mapping::OccupancyGrid& grid) {
+  s.observe(frame({0, 0, 0}, {det("chair", 0.9, {1, 0})}), grid);
+  for (int i = 0; i < 3; ++i) s.observe(frame({0, 0, 0}, {}), grid);
+}
+
 TEST(StopDecision, AtTheEndOfTheLadderARejectedCandidateBeatsGivingUp) {
   for (const char* yaml : {"{}", "rejected_min_belief: 0.1"}) {
     auto s = decision_from(yaml);
     s.reset({"chair", "a chair"});
     const auto grid = open_floor();
-    s.observe(frame({0, 0, 0}, {det("chair", 0.9, {1, 0})}), grid);
-    for (int i = 0; i < 3; ++i) s.observe(frame({0, 0, 0}, {}), grid);  // rejected at belief 0.088
+    see_a_chair_then_miss_it(s, grid);  // rejected at belief 0.088
     ASSERT_TRUE(s.evidence().candidates()[0].rejected);
     const auto c = s.final_command({-2, 0, 0}, grid, field_from(grid, {-2, 0}), "explored");
     if (std::string(yaml) == "{}") {  // 0.088 >= 0.05: go there
@@ -321,8 +326,7 @@ TEST(StopDecision, ARejectedLastCandidateWithoutAPathEndsInGivingUp) {
   auto s = decision_from("give_up_cycles: 1");
   s.reset({"chair", "a chair"});
   const auto grid = open_floor();
-  s.observe(frame({0, 0, 0}, {det("chair", 0.9, {1, 0})}), grid);
-  for (int i = 0; i < 3; ++i) s.observe(frame({0, 0, 0}, {}), grid);
+  see_a_chair_then_miss_it(s, grid);
   mapping::OccupancyGrid elsewhere;
   elsewhere.mark_free_disc({-10, 0}, 1.0);
   const auto field = field_from(elsewhere, {-10, 0});
