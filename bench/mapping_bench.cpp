@@ -3,6 +3,7 @@
 // Run: build/<dir>/bench/mapping_bench
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ssr/core/random.hpp"
@@ -18,26 +19,44 @@ using ssr::Vec3;
 using ssr::mapping::CellState;
 using ssr::mapping::OccupancyGrid;
 
-// A 12 x 10 x 2.6 m box room seen by a lidar 0.4 m above the floor: `n` rays with elevations in
-// [-7, 52] degrees (Mid-360-like), ending on the floor, walls or ceiling.
+// Where a ray from `o` along `d` leaves a 12 x 10 x 2.6 m box room centred on the origin.
+Vec3 box_return(const Vec3& o, const Vec3& d) {
+  double t = 1e9;
+  auto hit = [&](double ov, double dv, double lo, double hi) {
+    if (dv > 0) t = std::min(t, (hi - ov) / dv);
+    if (dv < 0) t = std::min(t, (lo - ov) / dv);
+  };
+  hit(o.x, d.x, -6.0, 6.0);
+  hit(o.y, d.y, -5.0, 5.0);
+  hit(o.z, d.z, 0.0, 2.6);
+  return o + d * t;
+}
+
+Vec3 direction(double azimuth, double elevation) {
+  return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth), std::sin(elevation)};
+}
+
+// The box room seen by a lidar 0.4 m above the floor: `n` rays with elevations in [-7, 52]
+// degrees (Mid-360-like), each in its own direction, ending on the floor, walls or ceiling.
 ssr::PointCloud room_scan(const Vec3& origin, int n, std::uint64_t seed) {
   ssr::Rng rng(seed);
-  const double xmin = -6.0, xmax = 6.0, ymin = -5.0, ymax = 5.0, zmax = 2.6;
   ssr::PointCloud points;
   points.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double az = rng.uniform(-M_PI, M_PI);
-    const double el = rng.uniform(-7.0, 52.0) * M_PI / 180.0;
-    const Vec3 d{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
-    double t = 1e9;
-    auto hit = [&](double o, double dv, double lo, double hi) {
-      if (dv > 0) t = std::min(t, (hi - o) / dv);
-      if (dv < 0) t = std::min(t, (lo - o) / dv);
-    };
-    hit(origin.x, d.x, xmin, xmax);
-    hit(origin.y, d.y, ymin, ymax);
-    hit(origin.z, d.z, 0.0, zmax);
-    points.push_back(origin + d * t);
+    points.push_back(box_return(origin, direction(az, rng.uniform(-7.0, 52.0) * M_PI / 180.0)));
+  }
+  return points;
+}
+
+// The same lidar as the simulator casts it: 32 channels in [-7, 52] degrees at each of 360
+// azimuths, so each azimuth's rays share one line on the floor plane (11 520 rays).
+ssr::PointCloud room_scan_columns(const Vec3& origin) {
+  ssr::PointCloud points;
+  for (int ch = 0; ch < 32; ++ch) {
+    for (int col = 0; col < 360; ++col) {
+      points.push_back(box_return(origin, direction(col * M_PI / 180, (-7.0 + 59.0 * ch / 31) * M_PI / 180.0)));
+    }
   }
   return points;
 }
@@ -50,16 +69,7 @@ ssr::PointCloud depth_image_scan(const Vec3& origin) {
   ssr::PointCloud points;
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
-      const Vec3 d{1.0, -(u + 0.5 - width / 2.0) / f, -(v + 0.5 - height / 2.0) / f};
-      double t = 1e9;
-      auto hit = [&](double o, double dv, double lo, double hi) {
-        if (dv > 0) t = std::min(t, (hi - o) / dv);
-        if (dv < 0) t = std::min(t, (lo - o) / dv);
-      };
-      hit(origin.x, d.x, -6.0, 6.0);
-      hit(origin.y, d.y, -5.0, 5.0);
-      hit(origin.z, d.z, 0.0, 2.6);
-      points.push_back(origin + d * t);
+      points.push_back(box_return(origin, Vec3{1.0, -(u + 0.5 - width / 2.0) / f, -(v + 0.5 - height / 2.0) / f}));
     }
   }
   return points;
@@ -116,6 +126,21 @@ void BM_IntegrateScan10k(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(scan.size()));
 }
 BENCHMARK(BM_IntegrateScan10k)->Unit(benchmark::kMillisecond);
+
+void BM_IntegrateScanColumns(benchmark::State& state) {
+  const Vec3 origin{0.3, -0.2, 0.4};
+  const auto scan = room_scan_columns(origin);
+  OccupancyGrid grid;
+  grid.integrate(origin, scan);
+  ssr::mapping::ScanUpdateStats stats;
+  for (auto _ : state) {
+    stats = grid.integrate(origin, scan);
+    benchmark::DoNotOptimize(stats);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(scan.size()));
+  state.counters["lines"] = static_cast<double>(stats.lines);
+}
+BENCHMARK(BM_IntegrateScanColumns)->Unit(benchmark::kMillisecond);
 
 void BM_IntegrateScan10kFreshGrid(benchmark::State& state) {
   const Vec3 origin{0.3, -0.2, 0.4};

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "ssr/core/geometry.hpp"
+#include "ssr/mapping/ray_bundles.hpp"
 #include "ssr/mapping/voxel_filter.hpp"
 
 namespace ssr::mapping {
@@ -85,6 +86,7 @@ struct ScanUpdateStats {
   std::size_t floor_returns = 0;  ///< points below the band
   std::size_t high_returns = 0;   ///< points above the band
   std::size_t truncated = 0;      ///< points beyond max_range (cleared up to max_range)
+  std::size_t lines = 0;          ///< 2D lines the clearing pass walked (RayBundles)
   std::size_t cells_touched = 0;  ///< distinct cells updated
   std::size_t cells_changed = 0;  ///< cells whose state changed
 };
@@ -195,13 +197,33 @@ class OccupancyGrid {
   std::vector<std::uint32_t> settled_stamp_;
   std::vector<std::uint32_t> touched_;     ///< offsets touched by the current scan (reused)
   std::vector<std::uint8_t> scan_flags_;   ///< per-cell flags for the current scan
-  /// One ray's cells that need touch_miss, in walk order (reused; see the clearing pass).
-  struct PendingMiss {
-    std::size_t off;
-    double z_lo, z_hi;
-    bool may_contradict;
+  /// One ray of the clearing pass, in the parameter t of its segment from the sensor (0) to its
+  /// end (1): it clears where t_begin <= t <= t_end, and may contradict where t <= t_margin.
+  struct ClearingRay {
+    Vec2 end;
+    double dz = 0, length_2d = 0;
+    double t_begin = 0, t_end = 1, t_margin = 1;
+    double reach = 0;        ///< 2D metres along the line that it clears
+    double scale = 0;        ///< its bundle line's t over its own t (0 for a vertical ray)
+    std::uint32_t cells = 0; ///< cells its own walk crosses, the first ones of its bundle's line
+    bool is_hit = false;
   };
-  std::vector<PendingMiss> pending_misses_;
+  void clear_bundle(const Vec3& origin, std::span<std::uint32_t> bundle);
+  /// A cell of a bundle's line that was not settled when the walk crossed it.
+  struct LineCell {
+    std::size_t off;
+    double t_enter, t_exit;  ///< the line's parameter
+    std::uint32_t place;     ///< 0 for the sensor's cell
+  };
+  std::vector<LineCell> line_cells_;  ///< reused per line
+  struct RayEnd {
+    Vec3 end;  ///< the point, or where the ray is cut at max_range
+    bool truncated;
+  };
+  std::vector<RayEnd> ray_ends_;  ///< reused per scan, as the two below
+  std::vector<ClearingRay> clearing_rays_;
+  std::vector<Vec2> ray_directions_;
+  RayBundles ray_bundles_;
   VoxelFilter voxel_filter_;
   std::vector<CellIndex> inflation_disc_;  ///< offsets within the inflation radius
   int inflation_cells_ = 0;                ///< inflation radius rounded up to cells

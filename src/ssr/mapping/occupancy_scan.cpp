@@ -23,6 +23,11 @@
 //     a wall hit over its whole height is contradicted by any ray through the band. Cells within
 //     contradiction_margin of a ray's return are not contradicted by that ray (it approaches the
 //     surface it hits at grazing heights); they are still marked free if unknown or free.
+//  6. Rays that leave the sensor along one 2D line (RayBundles: a level lidar's channels at one
+//     azimuth, a depth image's column) are walked once, along the one that clears farthest; each
+//     cell of the line is offered, in each ray's own parameter, to the rays that reach it until it
+//     settles. By rules 4 and 5 that is what walking them one by one gives, except where two rays
+//     of a bundle (2e-8 m apart at 20 m) would pass on different sides of a cell corner.
 #include <algorithm>
 #include <cmath>
 
@@ -114,6 +119,63 @@ void OccupancyGrid::apply_scan(ScanUpdateStats& stats) {
   touched_.clear();
 }
 
+void OccupancyGrid::clear_bundle(const Vec3& origin, std::span<std::uint32_t> bundle) {
+  ClearingRay* const rays = clearing_rays_.data();
+  // The line walked is that of the ray that clears farthest; every other ray of the bundle
+  // crosses a prefix of its cells, the first `cells` of them.
+  std::iter_swap(bundle.begin(), std::max_element(bundle.begin(), bundle.end(), [&](std::uint32_t a, std::uint32_t b) {
+                   return rays[a].reach < rays[b].reach;
+                 }));
+  const ClearingRay& line = rays[bundle[0]];
+  for (const std::uint32_t k : bundle) {  // from the line's parameter to ray k's own
+    rays[k].scale = rays[k].length_2d > 0 ? line.length_2d / rays[k].length_2d : 0.0;
+  }
+  // Read through locals: the grid does not grow during the pass, and the compiler cannot keep
+  // members in registers across the byte stores of touch_miss.
+  const int min_x = min_.x, min_y = min_.y;
+  const std::size_t width = static_cast<std::size_t>(this->width());
+  const std::uint32_t* const settled = settled_stamp_.data();
+  const std::uint32_t id = scan_id_;
+  // First the walk alone, collecting the cells not yet settled into room made beforehand: with no
+  // call in the loop its state stays in registers (it runs for every cell of every line). A walk
+  // crosses each cell once, so the bundle's own updates after it change nothing it would skip.
+  SegmentWalk w(origin.xy(), line.end, options_.resolution);
+  const std::size_t most = static_cast<std::size_t>(w.cells_left());
+  if (line_cells_.size() < most) line_cells_.resize(most);
+  LineCell* const cells = line_cells_.data();
+  std::size_t n = 0;
+  for (std::uint32_t i = 0;; ++i) {  // i: the cell's place on the line
+    if (w.t_enter > line.t_end) break;  // the rest of every ray is above the band
+    const std::size_t off = static_cast<std::size_t>(w.y - min_y) * width + static_cast<std::size_t>(w.x - min_x);
+    // Fast path: most cells near the sensor are crossed by many rays of the scan; once a cell
+    // is hit, contradicted, or marked missed while not occupied, further rays change nothing.
+    if (settled[off] != id) cells[n++] = {off, w.t_enter, w.t_exit, i};
+    if (!w.advance()) break;
+  }
+  // Then each cell: the rays that reach it apply their own heights until it settles.
+  auto apply = [&](const ClearingRay& r, const LineCell& cell) {
+    if (cell.place >= r.cells) return;
+    const bool last = cell.place + 1 == r.cells;
+    const double t_enter = cell.t_enter * r.scale;
+    if (t_enter > r.t_end || (r.is_hit && last)) return;  // a hit's own cell is not cleared
+    const double t_exit = last ? 1.0 : std::min(1.0, cell.t_exit * r.scale);
+    const double s0 = std::max(t_enter, r.t_begin);
+    const double s1 = std::min(t_exit, r.t_end);
+    if (s0 > s1) return;
+    const double z0 = origin.z + s0 * r.dz;
+    const double z1 = origin.z + s1 * r.dz;
+    touch_miss(cell.off, std::min(z0, z1), std::max(z0, z1), t_exit <= r.t_margin);
+  };
+  if (bundle.size() == 1) {  // most rays of a sensor whose rays all point differently
+    const ClearingRay r = line;  // a local copy stays in registers across touch_miss
+    for (std::size_t c = 0; c < n; ++c) apply(r, cells[c]);
+    return;
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    for (std::size_t k = 0; k < bundle.size() && settled[cells[c].off] != id; ++k) apply(rays[bundle[k]], cells[c]);
+  }
+}
+
 ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec3> given) {
   if (!is_finite(origin)) throw Error("OccupancyGrid::integrate: sensor origin is not finite");
   ScanUpdateStats stats;
@@ -125,26 +187,21 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
   const double band_hi = options_.floor_z + options_.obstacle_max_z;
   const double max_range = options_.max_range;
 
-  // The end of each ray after truncation; returns false for points that are skipped.
-  auto ray_end = [&](const Vec3& p, Vec3& end, bool& truncated) {
-    if (!is_finite(p)) return false;
-    const Vec3 d = p - origin;
-    const double r = d.norm();
-    truncated = r > max_range;
-    end = truncated ? origin + d * (max_range / r) : p;
-    return true;
-  };
-
-  // Pass 0: grow once for the whole scan.
+  // Pass 0: each ray's end after truncation (non-finite points are skipped), and growth once for
+  // the whole scan.
+  ray_ends_.clear();
   CellIndex lo = to_index(origin.xy());
   CellIndex hi = lo;
-  Vec3 end;
-  bool truncated = false;
   for (const Vec3& p : points) {
-    if (!ray_end(p, end, truncated)) {
+    if (!is_finite(p)) {
       ++stats.rejected;
       continue;
     }
+    const Vec3 d = p - origin;
+    const double r = d.norm();
+    const bool truncated = r > max_range;
+    const Vec3 end = truncated ? origin + d * (max_range / r) : p;
+    ray_ends_.push_back({end, truncated});
     const CellIndex c = to_index(end.xy());
     lo = {std::min(lo.x, c.x), std::min(lo.y, c.y)};
     hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
@@ -156,80 +213,57 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
     scan_id_ = 1;
   }
 
-  // Pass 1: hits (before any clearing, so hits win regardless of point order).
-  for (const Vec3& p : points) {
-    if (!ray_end(p, end, truncated)) continue;
-    if (truncated) {
+  // Pass 1: hits (before any clearing, so hits win regardless of point order). The end of a ray
+  // that is not truncated is its point.
+  for (const RayEnd& e : ray_ends_) {
+    if (e.truncated) {
       ++stats.truncated;
-    } else if (p.z <= band_lo) {
+    } else if (e.end.z <= band_lo) {
       ++stats.floor_returns;
-    } else if (p.z > band_hi) {
+    } else if (e.end.z > band_hi) {
       ++stats.high_returns;
     } else {
       ++stats.hits;
-      touch_hit(to_index(p.xy()), p.z);
+      touch_hit(to_index(e.end.xy()), e.end.z);
     }
   }
 
-  // Pass 2: clearing along the part of each ray at or below the top of the band.
-  const double res = options_.resolution;
-  // The grid does not grow during this pass: its bounds and arrays are read through locals, which
-  // the compiler cannot keep in registers across the byte stores of touch_miss otherwise.
-  const int min_x = min_.x, min_y = min_.y;
-  const std::size_t width = static_cast<std::size_t>(this->width());
-  const std::uint32_t* const settled = settled_stamp_.data();
-  const std::uint32_t id = scan_id_;
-  for (const Vec3& p : points) {
-    if (!ray_end(p, end, truncated)) continue;
-    const bool is_hit = !truncated && p.z > band_lo && p.z <= band_hi;
-    const double dz = end.z - origin.z;
-    double t_begin = 0.0;
-    double t_end = 1.0;
-    if (dz > 0.0) {
-      t_end = std::min(1.0, (band_hi - origin.z) / dz);
-    } else if (dz < 0.0) {
-      t_begin = std::max(0.0, (band_hi - origin.z) / dz);
+  // Pass 2: clearing along the part of each ray at or below the top of the band. The rays that
+  // share a 2D direction (RayBundles) are walked as one line.
+  const CellIndex origin_cell = to_index(origin.xy());
+  clearing_rays_.clear();
+  ray_directions_.clear();
+  for (const RayEnd& e : ray_ends_) {
+    const Vec3& end = e.end;
+    ClearingRay ray;
+    ray.dz = end.z - origin.z;
+    if (ray.dz > 0.0) {
+      ray.t_end = std::min(1.0, (band_hi - origin.z) / ray.dz);
+    } else if (ray.dz < 0.0) {
+      ray.t_begin = std::max(0.0, (band_hi - origin.z) / ray.dz);
     } else if (origin.z > band_hi) {
       continue;
     }
-    if (t_begin > t_end) continue;
-    const std::size_t end_off = offset(to_index(end.xy()));
+    if (ray.t_begin > ray.t_end) continue;
+    ray.end = end.xy();
+    ray.is_hit = !e.truncated && end.z > band_lo && end.z <= band_hi;
+    ray.length_2d = std::sqrt((end.xy() - origin.xy()).squared_norm());
     // Cells the ray leaves after this parameter lie within contradiction_margin of the return.
     // A truncated ray ends in mid-air: there is no surface to protect.
-    const double length_2d = std::sqrt((end.xy() - origin.xy()).squared_norm());
-    double t_margin = 1.0;
-    if (!truncated) {
-      t_margin = length_2d > options_.contradiction_margin
-                     ? 1.0 - options_.contradiction_margin / length_2d
-                     : 0.0;
+    if (!e.truncated) {
+      ray.t_margin = ray.length_2d > options_.contradiction_margin
+                         ? 1.0 - options_.contradiction_margin / ray.length_2d
+                         : 0.0;
     }
-    // The walk is written out and collects the cells to update in room made beforehand, so the
-    // loop holds no call and its state stays in registers (it runs for every cell of ~10 000 rays
-    // per scan). Updating them after the walk changes nothing: a walk crosses each cell once, so
-    // no cell's update can change what the same ray does to a later cell.
-    SegmentWalk w(origin.xy(), end.xy(), res);
-    const std::size_t most = static_cast<std::size_t>(w.cells_left());
-    if (pending_misses_.size() < most) pending_misses_.resize(most);
-    PendingMiss* const pending = pending_misses_.data();
-    std::size_t n = 0;
-    do {
-      if (w.t_enter > t_end) break;  // the rest of the ray is above the band
-      const std::size_t off = static_cast<std::size_t>(w.y - min_y) * width + static_cast<std::size_t>(w.x - min_x);
-      if (is_hit && off == end_off) continue;
-      // Fast path: most cells near the sensor are crossed by many rays of the scan; once a cell
-      // is hit, contradicted, or marked missed while not occupied, further rays change nothing.
-      if (settled[off] == id) continue;
-      const double s0 = std::max(w.t_enter, t_begin);
-      const double s1 = std::min(w.t_exit, t_end);
-      if (s0 > s1) continue;
-      const double z0 = origin.z + s0 * dz;
-      const double z1 = origin.z + s1 * dz;
-      pending[n++] = {off, std::min(z0, z1), std::max(z0, z1), w.t_exit <= t_margin};
-    } while (w.advance());
-    for (std::size_t i = 0; i < n; ++i) {
-      touch_miss(pending[i].off, pending[i].z_lo, pending[i].z_hi, pending[i].may_contradict);
-    }
+    const CellIndex end_cell = to_index(ray.end);  // as SegmentWalk counts them
+    ray.cells = static_cast<std::uint32_t>(std::abs(end_cell.x - origin_cell.x) + std::abs(end_cell.y - origin_cell.y) + 1);
+    ray.reach = ray.length_2d * std::min(1.0, ray.t_end);
+    clearing_rays_.push_back(ray);
+    ray_directions_.push_back(ray.length_2d > 0 ? (ray.end - origin.xy()) / ray.length_2d : Vec2{0, 0});
   }
+  ray_bundles_.group(ray_directions_);
+  stats.lines = ray_bundles_.size();
+  for (std::size_t b = 0; b < ray_bundles_.size(); ++b) clear_bundle(origin, ray_bundles_.rays(b));
   apply_scan(stats);
   return stats;
 }
