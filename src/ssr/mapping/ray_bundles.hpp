@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ssr/core/geometry.hpp"
+#include "ssr/mapping/key_index.hpp"
 
 namespace ssr::mapping {
 
@@ -27,21 +28,11 @@ class RayBundles {
   }
 
  private:
-  struct Slot {
-    std::uint64_t key = 0;
-    std::uint32_t bundle = 0;
-    std::uint32_t stamp = 0;  ///< the call that filled it; other slots are empty
-  };
-  std::uint32_t bundle_for(std::uint64_t key);
-  void grow();
-
-  std::vector<std::uint64_t> keys_;        ///< per bundle
+  KeyIndex bundles_;                       ///< bundle ids by direction key
   std::vector<std::uint32_t> bundle_of_;   ///< per ray
   std::vector<std::uint32_t> begin_;       ///< bundle b's rays are order_[begin_[b], begin_[b + 1])
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> next_;        ///< counting-sort cursors (reused)
-  std::vector<Slot> slots_ = std::vector<Slot>(1024);  ///< open addressing, at most half full
-  std::uint32_t stamp_ = 0;
 };
 
 }  // namespace ssr::mapping

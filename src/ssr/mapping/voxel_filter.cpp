@@ -40,29 +40,10 @@ bool nearer_centre(const Vec3& a, const Vec3& b, const Vec3& centre) {
 
 }  // namespace
 
-VoxelFilter::Slot& VoxelFilter::slot_for(std::uint64_t key) {
-  // Fibonacci hashing with linear probing.
-  const std::size_t mask = slots_.size() - 1;
-  std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
-  while (slots_[i].stamp == stamp_ && slots_[i].key != key) i = (i + 1) & mask;
-  return slots_[i];
-}
-
-void VoxelFilter::grow() {
-  slots_.assign(2 * slots_.size(), Slot{});
-  stamp_ = 1;
-  for (std::uint32_t k = 0; k < kept_keys_.size(); ++k) {
-    if (kept_keys_[k] != kEmpty) slot_for(kept_keys_[k]) = {kept_keys_[k], k, stamp_};
-  }
-}
-
 std::span<const Vec3> VoxelFilter::filter(std::span<const Vec3> points, double leaf) {
   kept_.clear();
-  kept_keys_.clear();
-  if (++stamp_ == 0) {  // wrapped: stamps of long ago would read as filled
-    std::fill(slots_.begin(), slots_.end(), Slot{});
-    stamp_ = 1;
-  }
+  voxels_.clear();
+  kept_of_voxel_.clear();
   const double inverse_leaf = 1.0 / leaf;
   Vec3 centre;
   std::uint64_t last_key = kEmpty;  // scans come in sweep order: neighbours often share a voxel
@@ -70,22 +51,19 @@ std::span<const Vec3> VoxelFilter::filter(std::span<const Vec3> points, double l
   for (const Vec3& p : points) {
     const std::uint64_t key = is_finite(p) ? voxel_key(p, leaf, inverse_leaf, centre) : kEmpty;
     if (key == kEmpty) {
-      kept_.push_back(p);
-      kept_keys_.push_back(kEmpty);  // passed through, never looked up
+      kept_.push_back(p);  // passed through, never looked up
       continue;
     }
     if (key != last_key) {
-      Slot& slot = slot_for(key);
+      const std::uint32_t voxel = voxels_.insert(key);
       last_key = key;
-      if (slot.stamp != stamp_) {
-        slot = {key, static_cast<std::uint32_t>(kept_.size()), stamp_};
-        last_kept = slot.kept;
+      if (voxel == kept_of_voxel_.size()) {  // a new voxel
+        last_kept = static_cast<std::uint32_t>(kept_.size());
+        kept_of_voxel_.push_back(last_kept);
         kept_.push_back(p);
-        kept_keys_.push_back(key);
-        if (2 * kept_keys_.size() > slots_.size()) grow();  // `slot` is not used after this
         continue;
       }
-      last_kept = slot.kept;
+      last_kept = kept_of_voxel_[voxel];
     }
     if (Vec3& held = kept_[last_kept]; nearer_centre(p, held, centre)) held = p;
   }

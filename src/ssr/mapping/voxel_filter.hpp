@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ssr/core/geometry.hpp"
+#include "ssr/mapping/key_index.hpp"
 
 namespace ssr::mapping {
 
@@ -22,20 +23,9 @@ class VoxelFilter {
   std::span<const Vec3> filter(std::span<const Vec3> points, double leaf);
 
  private:
-  struct Slot {
-    std::uint64_t key = 0;
-    std::uint32_t kept = 0;   ///< index into kept_
-    std::uint32_t stamp = 0;  ///< the call that filled it; other slots are empty
-  };
-  Slot& slot_for(std::uint64_t key);
-  void grow();
-
   std::vector<Vec3> kept_;
-  std::vector<std::uint64_t> kept_keys_;
-  /// Open addressing by voxel key, at most half full. Sized by the voxels kept, not the points
-  /// given, so it stays in cache (a table per point cost more than the rays it saved).
-  std::vector<Slot> slots_ = std::vector<Slot>(1024);
-  std::uint32_t stamp_ = 0;
+  KeyIndex voxels_;                          ///< voxel ids by voxel key
+  std::vector<std::uint32_t> kept_of_voxel_; ///< by voxel id: its point's index in kept_
 };
 
 }  // namespace ssr::mapping
