@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "ssr/core/error.hpp"
+#include "ssr/mapping/centred_walks.hpp"
 #include "ssr/mapping/grid_raytrace.hpp"
 
 namespace ssr::planning::ssr_planner {
@@ -21,10 +22,12 @@ struct RayCells {
 // Casts the S_cov rays from v into `out`; ray k ends at v + reach[k]. state(c) gives the occupancy
 // state, covered(c) whether the camera has already looked at a known cell. Counted ("unobserved"):
 // unknown cells up to unknown_depth into unknown space, and known cells the camera has not covered
-// (a ray stops after an occupied cell). A cell may be counted by several rays.
+// (a ray stops after an occupied cell). A cell may be counted by several rays. With `walks` (v is
+// the centre of cell `start`), exact rays follow the precomputed offsets instead of stepping.
 template <typename StateFn, typename CoveredFn>
-void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const ViewpointParams& params, double resolution,
-                        StateFn&& state, CoveredFn&& covered, RayCells& out) {
+void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const mapping::CentredWalks* walks,
+                        const CellIndex& start, const ViewpointParams& params, double resolution, StateFn&& state,
+                        CoveredFn&& covered, RayCells& out) {
   // The parameters the walk reads, as locals: through the reference they would be re-read after
   // every store.
   struct {
@@ -34,32 +37,44 @@ void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const Vie
   } const p{params.rays, params.sensor_range, params.unknown_depth, params.camera_mode};
   out.end.resize(static_cast<std::size_t>(p.rays));
   std::uint32_t n = 0;
+  std::uint64_t* keys = nullptr;
+  // Room for every cell of a ray is made before it is walked: this runs for every cell of 120 rays
+  // of about 100 viewpoints per replan, and with no call in the loop (a vector's growth) its state
+  // stays in registers.
+  auto make_room = [&](std::size_t cells) {
+    if (out.keys.size() < n + cells) out.keys.resize(n + cells);
+    keys = out.keys.data();
+  };
   for (int k = 0; k < p.rays; ++k) {
     double unknown_start = -1.0;  // metres along the ray where unknown space began
-    mapping::SegmentWalk w(v, v + reach[static_cast<std::size_t>(k)], resolution);
-    // Room for every cell of the walk is made before it: the walk runs for every cell of 120 rays
-    // of 120 viewpoints per replan, and with no call in the loop (a vector's growth) its state
-    // stays in registers.
-    const std::size_t most = n + static_cast<std::size_t>(w.cells_left());
-    if (out.keys.size() < most) out.keys.resize(most);
-    std::uint64_t* const keys = out.keys.data();
-    for (;;) {
-      const CellIndex c{w.x, w.y};
+    // Counts cell c, entered `along` metres from v; false where the ray stops.
+    auto visit = [&](const CellIndex& c, double along) __attribute__((always_inline)) {
       const mapping::CellState s = state(c);
       if (s == mapping::CellState::kUnknown) {
-        const double along = w.t_enter * p.sensor_range;
         if (unknown_start < 0) unknown_start = along;
-        if (along - unknown_start > p.unknown_depth) break;
+        if (along - unknown_start > p.unknown_depth) return false;
         keys[n++] = pack_cell(c);
-      } else {
-        const bool counts = p.camera_mode == CameraCoverageMode::kCells ||
-                            (p.camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied);
-        if (counts && !covered(c)) keys[n++] = pack_cell(c);
-        if (s == mapping::CellState::kOccupied) break;
+        return true;
       }
-      if (!w.advance()) break;
+      const bool counts = p.camera_mode == CameraCoverageMode::kCells ||
+                          (p.camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied);
+      if (counts && !covered(c)) keys[n++] = pack_cell(c);
+      return s != mapping::CellState::kOccupied;
+    };
+    const auto ray = static_cast<std::size_t>(k);
+    if (walks != nullptr && walks->exact(ray)) {
+      const auto cells = walks->cells(ray);
+      make_room(cells.size());
+      for (const mapping::WalkCell& w : cells) {
+        if (!visit(CellIndex{start.x + w.dx, start.y + w.dy}, w.along)) break;
+      }
+    } else {
+      mapping::SegmentWalk w(v, v + reach[ray], resolution);
+      make_room(static_cast<std::size_t>(w.cells_left()));
+      while (visit(CellIndex{w.x, w.y}, w.t_enter * p.sensor_range) && w.advance()) {
+      }
     }
-    out.end[static_cast<std::size_t>(k)] = n;
+    out.end[ray] = n;
   }
 }
 
@@ -145,6 +160,8 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
     const double a = 2.0 * M_PI * k / params_.rays;
     ray_reach_.push_back(Vec2{std::cos(a), std::sin(a)} * params_.sensor_range);
   }
+  const double gaps[] = {params_.unknown_depth};
+  walks_ = std::make_shared<const mapping::CentredWalks>(ray_reach_, resolution_, params_.sensor_range, gaps);
   sector_rays_.resize(kViewHeadings);
   for (int h = 0; h < kViewHeadings; ++h) {
     const double heading = 2.0 * M_PI * h / kViewHeadings;
@@ -158,7 +175,7 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
                                                                        : mapping::CellState::kUnknown;
   RayCells rays;
   cast_coverage_rays(
-      centre, ray_reach_, params_, resolution_, [&](const CellIndex&) { return world; },
+      centre, ray_reach_, nullptr, CellIndex{0, 0}, params_, resolution_, [&](const CellIndex&) { return world; },
       [](const CellIndex&) { return false; }, rays);
   std::vector<std::uint64_t> cells;
   for (int k = 0; k < params_.rays; ++k) {
@@ -225,7 +242,9 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
   auto covered = [&](const CellIndex& c) { return camera == nullptr || camera->covered(c); };
   // Per-thread, so the buffer keeps its capacity from one evaluation to the next.
   thread_local RayCells rays;
-  cast_coverage_rays(v, ray_reach_, params_, resolution_, state, covered, rays);
+  // Sampled viewpoints are cell centres; anything else is walked ray by ray.
+  const bool centred = grid.to_world(vc) == v && mapping::CentredWalks::usable(vc);
+  cast_coverage_rays(v, ray_reach_, centred ? walks_.get() : nullptr, vc, params_, resolution_, state, covered, rays);
   if (all_around(params_)) {
     for (std::uint32_t i = 0; i < rays.end.back(); ++i) {
       if (fresh(rays.keys[i])) out.unknown_cells.push_back(rays.keys[i]);

@@ -29,6 +29,7 @@
 // picks count no more), stopping below min_marginal_score or at max_final viewpoints.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "ssr/core/geometry.hpp"
@@ -37,6 +38,10 @@
 #include "ssr/mapping/occupancy_grid.hpp"
 #include "ssr/planning/ssr/camera_coverage.hpp"
 #include "ssr/planning/ssr/semantic_index.hpp"
+
+namespace ssr::mapping {
+class CentredWalks;
+}
 
 namespace ssr::planning::ssr_planner {
 
@@ -125,6 +130,7 @@ class ViewpointEvaluator {
   int max_coverage_ = 1;
   int window_half_ = 1;  ///< cells from a viewpoint to the edge of what its rays can reach
   std::vector<Vec2> ray_reach_;  ///< ray k's end relative to the viewpoint (no trig per evaluation)
+  std::shared_ptr<const mapping::CentredWalks> walks_;  ///< the rays' walks from a cell centre, once
   std::vector<std::vector<int>> sector_rays_;  ///< per heading of kViewHeadings: the rays in its sector
 };
 
