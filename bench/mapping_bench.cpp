@@ -173,9 +173,9 @@ void BM_DistanceField(benchmark::State& state) {
   const double max_distance = static_cast<double>(state.range(0));
   for (auto _ : state) {
     field.compute(grid, {12.5, 12.5}, {.max_distance = max_distance});
-    benchmark::DoNotOptimize(field.reached().size());
+    benchmark::DoNotOptimize(field.reached_count());
   }
-  state.counters["reached"] = static_cast<double>(field.reached().size());
+  state.counters["reached"] = static_cast<double>(field.reached_count());
 }
 // From the middle of a central room: 15 m is a 30 m window; 60 m reaches the whole 30 x 30 m house.
 BENCHMARK(BM_DistanceField)->Arg(15)->Arg(60)->Unit(benchmark::kMillisecond);

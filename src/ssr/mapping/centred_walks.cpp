@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ssr/mapping/centred_walks.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ssr/core/error.hpp"
@@ -28,23 +29,33 @@ CentredWalks::CentredWalks(std::span<const Vec2> reach, double resolution, doubl
   begin_.push_back(0);
   for (const Vec2& r : reach) {
     const Vec2 end = start + r;
-    bool exact = !near_edge(end.x / resolution) && !near_edge(end.y / resolution);
+    bool walkable = !near_edge(end.x / resolution) && !near_edge(end.y / resolution);
     const std::size_t first = cells_.size();
     double previous_t = -1.0;
     for (SegmentWalk w(start, end, resolution);;) {
-      if (previous_t >= 0 && w.t_enter - previous_t < kParameterMargin) exact = false;
+      if (previous_t >= 0 && w.t_enter - previous_t < kParameterMargin) walkable = false;
       previous_t = w.t_enter;
       cells_.push_back({w.x, w.y, w.t_enter * along_scale});
       if (!w.advance()) break;
     }
-    for (std::size_t s = first; s < cells_.size() && exact; ++s) {
-      for (std::size_t n = s + 1; n < cells_.size() && exact; ++n) {
+    for (std::size_t s = first; s < cells_.size(); ++s) {
+      int tie = -1;
+      for (std::size_t n = s + 1; n < cells_.size(); ++n) {
         for (const double gap : along_gaps) {
-          if (std::abs(cells_[n].along - cells_[s].along - gap) < kGapMargin) exact = false;
+          if (std::abs(cells_[n].along - cells_[s].along - gap) >= kGapMargin) continue;
+          tie = tie == -1 ? static_cast<int>(n - first) : kAnyTie;
         }
       }
+      gap_tie_.push_back(tie);
     }
-    exact_.push_back(exact ? 1 : 0);
+    CellIndex low{0, 0}, high{0, 0};
+    for (std::size_t i = first; i < cells_.size(); ++i) {
+      low = {std::min(low.x, cells_[i].dx), std::min(low.y, cells_[i].dy)};
+      high = {std::max(high.x, cells_[i].dx), std::max(high.y, cells_[i].dy)};
+    }
+    low_.push_back(low);
+    high_.push_back(high);
+    walkable_.push_back(walkable ? 1 : 0);
     begin_.push_back(cells_.size());
   }
 }

@@ -94,12 +94,13 @@ bool DistanceField::compute(const OccupancyGrid& grid, const Vec2& source,
   dist_.assign(n, kUnreached);
   parent_.resize(n);
   for (int y = lo.y; y <= hi.y; ++y) {
-    std::size_t off = local({lo.x, y});
-    for (int x = lo.x; x <= hi.x; ++x, ++off)
-      passable_[off] = is_passable(grid, {x, y}, unknown_ok_) ||
-                               (options.squeeze_clearance > 0 && clear_within(grid, {x, y}, options.squeeze_clearance))
-                           ? 1
-                           : 0;
+    const std::size_t row = local({lo.x, y});
+    grid.passable_row(y, lo.x, hi.x, unknown_ok_, passable_.data() + row);
+    if (!(options.squeeze_clearance > 0)) continue;
+    for (int x = lo.x; x <= hi.x; ++x) {
+      std::uint8_t& p = passable_[row + static_cast<std::size_t>(x - lo.x)];
+      if (!p && clear_within(grid, {x, y}, options.squeeze_clearance)) p = 1;
+    }
   }
 
   // Local offsets of the 8 moves and of the two cells a diagonal passes between.
@@ -133,9 +134,7 @@ bool DistanceField::compute(const OccupancyGrid& grid, const Vec2& source,
     std::sort(bucket.begin(), bucket.end(), by_distance);
     for (const OpenNode& node : bucket) {
       if (node.d > dist_[node.offset]) continue;  // stale: improved later into an earlier bucket
-      reached_.push_back(
-          {win_min_.x + static_cast<int>(node.offset % static_cast<std::uint32_t>(win_w_)),
-           win_min_.y + static_cast<int>(node.offset / static_cast<std::uint32_t>(win_w_))});
+      reached_.push_back(node.offset);
       const auto here = static_cast<std::ptrdiff_t>(node.offset);
       for (std::size_t m = 0; m < kGridMoves.size(); ++m) {
         const std::ptrdiff_t next = here + step[m];
@@ -160,6 +159,13 @@ bool DistanceField::compute(const OccupancyGrid& grid, const Vec2& source,
   return true;
 }
 
+std::vector<CellIndex> DistanceField::reached() const {
+  std::vector<CellIndex> cells;
+  cells.reserve(reached_.size());
+  for (const std::uint32_t offset : reached_) cells.push_back(cell_at(offset));
+  return cells;
+}
+
 std::optional<double> DistanceField::distance(const CellIndex& c) const {
   if (!valid_ || !in_window(c)) return std::nullopt;
   const double d = dist_[local(c)];
@@ -176,10 +182,8 @@ std::optional<double> DistanceField::distance_to(const Vec2& p) const {
 std::vector<CellIndex> DistanceField::cell_path_to(const CellIndex& c) const {
   std::vector<CellIndex> cells;
   if (!distance(c)) return cells;
-  for (std::uint32_t off = static_cast<std::uint32_t>(local(c)); off != kNoParent;
-       off = parent_[off]) {
-    cells.push_back({win_min_.x + static_cast<int>(off % static_cast<std::uint32_t>(win_w_)),
-                     win_min_.y + static_cast<int>(off / static_cast<std::uint32_t>(win_w_))});
+  for (std::uint32_t off = static_cast<std::uint32_t>(local(c)); off != kNoParent; off = parent_[off]) {
+    cells.push_back(cell_at(off));
   }
   std::reverse(cells.begin(), cells.end());
   return cells;

@@ -50,11 +50,13 @@ class DistanceField {
   /// Distance to the cell containing `p`.
   std::optional<double> distance_to(const Vec2& p) const;
   /// Every reached cell, in order of increasing distance (the source cell first).
-  const std::vector<CellIndex>& reached() const { return reached_; }
+  std::vector<CellIndex> reached() const;
+  std::size_t reached_count() const { return reached_.size(); }
   /// The nearest reached cell satisfying `pred(CellIndex)`, e.g. a cell next to a frontier.
   template <typename Pred>
   std::optional<CellIndex> nearest_reached(Pred&& pred) const {
-    for (const CellIndex& c : reached_) {
+    for (const std::uint32_t offset : reached_) {
+      const CellIndex c = cell_at(offset);
       if (pred(c)) return c;
     }
     return std::nullopt;
@@ -72,6 +74,10 @@ class DistanceField {
     std::uint32_t offset;
   };
   bool in_window(const CellIndex& c) const;
+  CellIndex cell_at(std::uint32_t offset) const {
+    const auto w = static_cast<std::uint32_t>(win_w_);
+    return {win_min_.x + static_cast<int>(offset % w), win_min_.y + static_cast<int>(offset / w)};
+  }
   std::size_t local(const CellIndex& c) const;
 
   bool valid_ = false;
@@ -95,7 +101,9 @@ class DistanceField {
   static constexpr double kBucketsPerCell = 8.0;
   static constexpr std::size_t kBuckets = 32;
   std::vector<OpenNode> buckets_[kBuckets];
-  std::vector<CellIndex> reached_;
+  /// Window offsets of the reached cells, nearest first: turned into cells only when asked (most
+  /// searches look at the first few).
+  std::vector<std::uint32_t> reached_;
 };
 
 }  // namespace ssr::mapping

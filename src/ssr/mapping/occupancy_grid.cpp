@@ -166,4 +166,17 @@ void OccupancyGrid::mark_free_disc(const Vec2& center, double radius) {
   }
 }
 
+void OccupancyGrid::passable_row(int y, int x0, int x1, bool unknown_ok, std::uint8_t* out) const {
+  if (x1 < x0) return;
+  if (!contains({x0, y}) || !contains({x1, y})) throw Error("OccupancyGrid::passable_row: row outside the grid");
+  const std::size_t first = offset({x0, y});
+  const CellState* cells = cells_.data() + first;
+  const std::uint16_t* occupied = occupied_neighbours_.data() + first;
+  const auto n = static_cast<std::size_t>(x1 - x0 + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool open = cells[i] == CellState::kFree || (unknown_ok && cells[i] == CellState::kUnknown);
+    out[i] = open && occupied[i] == 0 ? 1 : 0;
+  }
+}
+
 }  // namespace ssr::mapping

@@ -148,6 +148,9 @@ class OccupancyGrid {
   bool is_clear_of_obstacles(const CellIndex& c) const {
     return !contains(c) || occupied_neighbours_[offset(c)] == 0;
   }
+  /// is_passable (grid_search.hpp) of cells x0..x1 of row y, all inside the grid, into out[0..x1-x0]
+  /// (1 or 0): one pass over the row for searches that flag a whole window.
+  void passable_row(int y, int x0, int x1, bool unknown_ok, std::uint8_t* out) const;
   /// Free cell with at least one unknown 4-neighbour.
   bool is_frontier(const CellIndex& c) const;
 

@@ -27,6 +27,12 @@ class CameraCoverage {
     return cells_[offset(c)] != 0;
   }
   std::size_t covered_count() const { return count_; }
+  /// The covered flags as a dense row-major array (1 = covered) over [min_index, max_index], for
+  /// hot loops that check their bounds once; empty before the first update.
+  const std::uint8_t* data() const { return cells_.data(); }
+  CellIndex min_index() const { return min_; }
+  CellIndex max_index() const { return max_; }
+  int width() const { return max_.x - min_.x + 1; }
 
  private:
   std::size_t offset(const CellIndex& c) const {

@@ -19,62 +19,127 @@ struct RayCells {
   std::uint32_t begin(int k) const { return k == 0 ? 0 : end[static_cast<std::size_t>(k - 1)]; }
 };
 
+// S_cov's rule at one cell of a ray, entered `along` metres from the viewpoint: whether the cell
+// counts ("unobserved": unknown up to unknown_depth into unknown space, or known and not yet
+// covered by the camera, per the camera mode) and whether the ray goes on (it stops after an
+// occupied cell or unknown_depth into unknown space). Inline: it runs for every cell of every ray.
+struct CoverageRule {
+  double unknown_depth;
+  CameraCoverageMode camera_mode;
+  // `unknown_start`: metres along the ray where unknown space began (< 0: not yet).
+  bool visit(mapping::CellState s, bool covered, double along, double& unknown_start, bool& counts) const {
+    if (s == mapping::CellState::kUnknown) {
+      if (unknown_start < 0) unknown_start = along;
+      counts = !(along - unknown_start > unknown_depth);
+      return counts;
+    }
+    counts = !covered && (camera_mode == CameraCoverageMode::kCells ||
+                          (camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied));
+    return s != mapping::CellState::kOccupied;
+  }
+};
+
+// Room for every cell of a ray is made before it is walked: the walk runs for every cell of 120
+// rays of about 100 viewpoints per replan, and with no call in the loop (a vector's growth) its
+// state stays in registers.
+std::uint64_t* make_room(RayCells& out, std::uint32_t used, std::size_t cells) {
+  if (out.keys.size() < used + cells) out.keys.resize(used + cells);
+  return out.keys.data();
+}
+
+// The grid and the camera layer as raw arrays, for reading a walk's cells at fixed offsets without
+// bounds checks where the walk stays inside them. A null `camera` means no camera: every known
+// cell counts as covered.
+struct RawLayers {
+  mapping::OccupancyGrid::StateView grid;
+  const CameraCoverage* camera;
+};
+
 // Casts the S_cov rays from v into `out`; ray k ends at v + reach[k]. state(c) gives the occupancy
-// state, covered(c) whether the camera has already looked at a known cell. Counted ("unobserved"):
-// unknown cells up to unknown_depth into unknown space, and known cells the camera has not covered
-// (a ray stops after an occupied cell). A cell may be counted by several rays. With `walks` (v is
-// the centre of cell `start`), exact rays follow the precomputed offsets instead of stepping.
+// state, covered(c) whether the camera has already looked at a known cell. A cell may be counted
+// by several rays. With `walks` (v is the centre of cell `start`), walkable rays follow the
+// precomputed offsets instead of stepping, reading `raw` without bounds checks where a ray stays
+// inside it; a ray that meets a tie of its distances (CentredWalks::gap_tie) is walked again with
+// SegmentWalk.
 template <typename StateFn, typename CoveredFn>
 void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const mapping::CentredWalks* walks,
-                        const CellIndex& start, const ViewpointParams& params, double resolution, StateFn&& state,
-                        CoveredFn&& covered, RayCells& out) {
-  // The parameters the walk reads, as locals: through the reference they would be re-read after
-  // every store.
-  struct {
-    int rays;
-    double sensor_range, unknown_depth;
-    CameraCoverageMode camera_mode;
-  } const p{params.rays, params.sensor_range, params.unknown_depth, params.camera_mode};
-  out.end.resize(static_cast<std::size_t>(p.rays));
+                        const CellIndex& start, const RawLayers& raw, const ViewpointParams& params,
+                        double resolution, StateFn&& state, CoveredFn&& covered, RayCells& out) {
+  const CoverageRule rule{params.unknown_depth, params.camera_mode};
+  const double sensor_range = params.sensor_range;
+  out.end.resize(static_cast<std::size_t>(params.rays));
   std::uint32_t n = 0;
-  std::uint64_t* keys = nullptr;
-  // Room for every cell of a ray is made before it is walked: this runs for every cell of 120 rays
-  // of about 100 viewpoints per replan, and with no call in the loop (a vector's growth) its state
-  // stays in registers.
-  auto make_room = [&](std::size_t cells) {
-    if (out.keys.size() < n + cells) out.keys.resize(n + cells);
-    keys = out.keys.data();
-  };
-  for (int k = 0; k < p.rays; ++k) {
-    double unknown_start = -1.0;  // metres along the ray where unknown space began
-    // Counts cell c, entered `along` metres from v; false where the ray stops.
-    auto visit = [&](const CellIndex& c, double along) __attribute__((always_inline)) {
-      const mapping::CellState s = state(c);
+  // Ray k along the offsets, reading cells with cell_state(w) and cell_covered(w); false (and
+  // nothing counted) at a tie.
+  auto walk_offsets = [&](std::size_t k, auto&& cell_state, auto&& cell_covered) __attribute__((always_inline)) {
+    const auto cells = walks->cells(k);
+    std::uint64_t* const keys = make_room(out, n, cells.size());
+    const std::uint32_t first = n;
+    double unknown_start = -1.0;
+    int tie = -1;  // the cell whose comparison with unknown_start rounding decides
+    bool counts = false;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const mapping::WalkCell& w = cells[i];
+      const mapping::CellState s = cell_state(w);
       if (s == mapping::CellState::kUnknown) {
-        if (unknown_start < 0) unknown_start = along;
-        if (along - unknown_start > p.unknown_depth) return false;
-        keys[n++] = pack_cell(c);
-        return true;
+        if (unknown_start < 0) tie = walks->gap_tie(k, i);
+        if (tie == static_cast<int>(i) || tie == mapping::CentredWalks::kAnyTie) {
+          n = first;
+          return false;
+        }
       }
-      const bool counts = p.camera_mode == CameraCoverageMode::kCells ||
-                          (p.camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied);
-      if (counts && !covered(c)) keys[n++] = pack_cell(c);
-      return s != mapping::CellState::kOccupied;
-    };
-    const auto ray = static_cast<std::size_t>(k);
-    if (walks != nullptr && walks->exact(ray)) {
-      const auto cells = walks->cells(ray);
-      make_room(cells.size());
-      for (const mapping::WalkCell& w : cells) {
-        if (!visit(CellIndex{start.x + w.dx, start.y + w.dy}, w.along)) break;
-      }
-    } else {
-      mapping::SegmentWalk w(v, v + reach[ray], resolution);
-      make_room(static_cast<std::size_t>(w.cells_left()));
-      while (visit(CellIndex{w.x, w.y}, w.t_enter * p.sensor_range) && w.advance()) {
+      const bool more = rule.visit(s, cell_covered(w), w.along, unknown_start, counts);
+      if (counts) keys[n++] = pack_cell({start.x + w.dx, start.y + w.dy});
+      if (!more) break;
+    }
+    return true;
+  };
+  // Whether ray k's cells lie inside [lo, hi].
+  auto inside = [&](std::size_t k, const CellIndex& lo, const CellIndex& hi) {
+    const CellIndex a = walks->low(k), b = walks->high(k);
+    return start.x + a.x >= lo.x && start.y + a.y >= lo.y && start.x + b.x <= hi.x && start.y + b.y <= hi.y;
+  };
+  const auto grid_width = static_cast<std::ptrdiff_t>(raw.grid.width);
+  // The start cell's place in the grid's array (it may lie outside it: only offsets that land
+  // inside are read).
+  const std::ptrdiff_t grid_start = (start.y - raw.grid.min.y) * grid_width + (start.x - raw.grid.min.x);
+  for (std::size_t k = 0; k < out.end.size(); ++k) {
+    bool walked = false;
+    if (walks != nullptr && walks->walkable(k)) {
+      auto at_offset = [&](const mapping::WalkCell& w) { return CellIndex{start.x + w.dx, start.y + w.dy}; };
+      if (inside(k, raw.grid.min, raw.grid.max)) {
+        auto grid_state = [&](const mapping::WalkCell& w) { return raw.grid.cells[grid_start + w.dy * grid_width + w.dx]; };
+        const CameraCoverage* camera = raw.camera;
+        if (camera == nullptr) {
+          walked = walk_offsets(k, grid_state, [](const mapping::WalkCell&) { return true; });
+        } else if (inside(k, camera->min_index(), camera->max_index())) {
+          const std::ptrdiff_t width = camera->width();
+          const std::ptrdiff_t seen_start = (start.y - camera->min_index().y) * width + (start.x - camera->min_index().x);
+          const std::uint8_t* const seen = camera->data();
+          walked = walk_offsets(k, grid_state,
+                                [&](const mapping::WalkCell& w) { return seen[seen_start + w.dy * width + w.dx] != 0; });
+        } else {
+          walked = walk_offsets(k, grid_state, [&](const mapping::WalkCell& w) { return covered(at_offset(w)); });
+        }
+      } else {
+        walked = walk_offsets(
+            k, [&](const mapping::WalkCell& w) { return state(at_offset(w)); },
+            [&](const mapping::WalkCell& w) { return covered(at_offset(w)); });
       }
     }
-    out.end[ray] = n;
+    if (!walked) {
+      mapping::SegmentWalk w(v, v + reach[k], resolution);
+      std::uint64_t* const keys = make_room(out, n, static_cast<std::size_t>(w.cells_left()));
+      double unknown_start = -1.0;
+      bool counts = false;
+      for (;;) {
+        const CellIndex c{w.x, w.y};
+        const bool more = rule.visit(state(c), covered(c), w.t_enter * sensor_range, unknown_start, counts);
+        if (counts) keys[n++] = pack_cell(c);
+        if (!more || !w.advance()) break;
+      }
+    }
+    out.end[k] = n;
   }
 }
 
@@ -175,7 +240,7 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
                                                                        : mapping::CellState::kUnknown;
   RayCells rays;
   cast_coverage_rays(
-      centre, ray_reach_, nullptr, CellIndex{0, 0}, params_, resolution_, [&](const CellIndex&) { return world; },
+      centre, ray_reach_, nullptr, CellIndex{0, 0}, RawLayers{}, params_, resolution_, [&](const CellIndex&) { return world; },
       [](const CellIndex&) { return false; }, rays);
   std::vector<std::uint64_t> cells;
   for (int k = 0; k < params_.rays; ++k) {
@@ -239,12 +304,13 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
   };
   const mapping::OccupancyGrid::StateView view = grid.state_view();
   auto state = [&](const CellIndex& c) { return view.state(c); };
-  auto covered = [&](const CellIndex& c) { return camera == nullptr || camera->covered(c); };
+  auto covered = [&](const CellIndex& c) __attribute__((always_inline)) { return camera == nullptr || camera->covered(c); };
   // Per-thread, so the buffer keeps its capacity from one evaluation to the next.
   thread_local RayCells rays;
   // Sampled viewpoints are cell centres; anything else is walked ray by ray.
   const bool centred = grid.to_world(vc) == v && mapping::CentredWalks::usable(vc);
-  cast_coverage_rays(v, ray_reach_, centred ? walks_.get() : nullptr, vc, params_, resolution_, state, covered, rays);
+  cast_coverage_rays(v, ray_reach_, centred ? walks_.get() : nullptr, vc, RawLayers{view, camera}, params_,
+                     resolution_, state, covered, rays);
   if (all_around(params_)) {
     for (std::uint32_t i = 0; i < rays.end.back(); ++i) {
       if (fresh(rays.keys[i])) out.unknown_cells.push_back(rays.keys[i]);
