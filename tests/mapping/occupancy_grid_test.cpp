@@ -160,6 +160,30 @@ TEST(OccupancyGrid, FrontierCellsAreFreeCellsWithAnUnknownFourNeighbour) {
   EXPECT_FALSE(grid.is_frontier({8, 4}));
 }
 
+TEST(OccupancyGrid, FrontierCellsOfARandomGridAreThoseIsFrontierFinds) {
+  // The row-wise marking against the cell-by-cell rule, edges of the grid included (outside the
+  // grid is unknown, so a free cell on the edge is a frontier cell).
+  OccupancyGrid grid;
+  Rng rng(5);
+  for (int y = -7; y < 9; ++y) {
+    for (int x = -5; x < 12; ++x) {
+      const double u = rng.uniform();
+      if (u < 0.6) grid.set_cell({x, y}, u < 0.45 ? CellState::kFree : CellState::kOccupied);
+    }
+  }
+  std::vector<CellIndex> expected;
+  for (int y = grid.min_index().y; y <= grid.max_index().y; ++y) {
+    for (int x = grid.min_index().x; x <= grid.max_index().x; ++x) {
+      if (grid.is_frontier({x, y})) expected.push_back({x, y});
+    }
+  }
+  ASSERT_GT(expected.size(), 20u);
+  EXPECT_EQ(grid.frontier_cells(), expected);
+  std::size_t clustered = 0;
+  for (const auto& cluster : grid.frontier_clusters(1)) clustered += cluster.cells.size();
+  EXPECT_EQ(clustered, expected.size());
+}
+
 TEST(OccupancyGrid, FrontierClustersAreEightConnectedWithCentroids) {
   const OccupancyGrid grid = room_with_two_frontiers();
   auto clusters = grid.frontier_clusters(3);
