@@ -12,9 +12,11 @@
 namespace ssr::planning::ssr_planner {
 namespace {
 
-// The cells S_cov's rays counted, ray by ray: ray k's keys are keys[begin(k), end[k]).
+// The cells S_cov's rays counted, ray by ray: ray k's keys are keys[begin(k), end[k]), and local[i]
+// is key i's place in the square window around the viewpoint (RayScratch), for deduplication.
 struct RayCells {
   std::vector<std::uint64_t> keys;
+  std::vector<std::uint32_t> local;
   std::vector<std::uint32_t> end;
   std::uint32_t begin(int k) const { return k == 0 ? 0 : end[static_cast<std::size_t>(k - 1)]; }
 };
@@ -42,10 +44,21 @@ struct CoverageRule {
 // Room for every cell of a ray is made before it is walked: the walk runs for every cell of 120
 // rays of about 100 viewpoints per replan, and with no call in the loop (a vector's growth) its
 // state stays in registers.
-std::uint64_t* make_room(RayCells& out, std::uint32_t used, std::size_t cells) {
-  if (out.keys.size() < used + cells) out.keys.resize(used + cells);
-  return out.keys.data();
+void make_room(RayCells& out, std::uint32_t used, std::size_t cells) {
+  if (out.keys.size() < used + cells) {
+    out.keys.resize(used + cells);
+    out.local.resize(used + cells);
+  }
 }
+
+// Cells of the square window of half-width `half` around the viewpoint, row-major.
+struct Window {
+  CellIndex centre;
+  int half;
+  std::uint32_t index(int dx, int dy) const {
+    return static_cast<std::uint32_t>((dy + half) * (2 * half + 1) + dx + half);
+  }
+};
 
 // The grid and the camera layer as raw arrays, for reading a walk's cells at fixed offsets without
 // bounds checks where the walk stays inside them. A null `camera` means no camera: every known
@@ -63,8 +76,9 @@ struct RawLayers {
 // SegmentWalk.
 template <typename StateFn, typename CoveredFn>
 void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const mapping::CentredWalks* walks,
-                        const CellIndex& start, const RawLayers& raw, const ViewpointParams& params,
+                        const Window& window, const RawLayers& raw, const ViewpointParams& params,
                         double resolution, StateFn&& state, CoveredFn&& covered, RayCells& out) {
+  const CellIndex start = window.centre;
   const CoverageRule rule{params.unknown_depth, params.camera_mode};
   const double sensor_range = params.sensor_range;
   out.end.resize(static_cast<std::size_t>(params.rays));
@@ -73,7 +87,9 @@ void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const map
   // nothing counted) at a tie.
   auto walk_offsets = [&](std::size_t k, auto&& cell_state, auto&& cell_covered) __attribute__((always_inline)) {
     const auto cells = walks->cells(k);
-    std::uint64_t* const keys = make_room(out, n, cells.size());
+    make_room(out, n, cells.size());
+    std::uint64_t* const keys = out.keys.data();
+    std::uint32_t* const local = out.local.data();
     const std::uint32_t first = n;
     double unknown_start = -1.0;
     int tie = -1;  // the cell whose comparison with unknown_start rounding decides
@@ -89,7 +105,10 @@ void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const map
         }
       }
       const bool more = rule.visit(s, cell_covered(w), w.along, unknown_start, counts);
-      if (counts) keys[n++] = pack_cell({start.x + w.dx, start.y + w.dy});
+      if (counts) {
+        keys[n] = pack_cell({start.x + w.dx, start.y + w.dy});
+        local[n++] = window.index(w.dx, w.dy);
+      }
       if (!more) break;
     }
     return true;
@@ -129,13 +148,18 @@ void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const map
     }
     if (!walked) {
       mapping::SegmentWalk w(v, v + reach[k], resolution);
-      std::uint64_t* const keys = make_room(out, n, static_cast<std::size_t>(w.cells_left()));
+      make_room(out, n, static_cast<std::size_t>(w.cells_left()));
+      std::uint64_t* const keys = out.keys.data();
+      std::uint32_t* const local = out.local.data();
       double unknown_start = -1.0;
       bool counts = false;
       for (;;) {
         const CellIndex c{w.x, w.y};
         const bool more = rule.visit(state(c), covered(c), w.t_enter * sensor_range, unknown_start, counts);
-        if (counts) keys[n++] = pack_cell(c);
+        if (counts) {
+          keys[n] = pack_cell(c);
+          local[n++] = window.index(c.x - start.x, c.y - start.y);
+        }
         if (!more || !w.advance()) break;
       }
     }
@@ -180,7 +204,7 @@ bool in_sector(int k, double heading, const ViewpointParams& p) {
 
 // The heading (of kViewHeadings) whose sector's rays count the most distinct cells, and those
 // cells. `rays` holds the cells each ray counted; `sector_rays[h]` the rays within heading h's
-// sector; `fresh(key)` dedups within one heading (it is reset by `next_heading()`).
+// sector; `fresh(i)` dedups key i within one heading (it is reset by `next_heading()`).
 template <typename Fresh, typename Next>
 std::pair<double, std::vector<std::uint64_t>> best_sector(const RayCells& rays, const std::vector<std::vector<int>>& sector_rays,
                                                           Fresh&& fresh, Next&& next_heading) {
@@ -190,7 +214,7 @@ std::pair<double, std::vector<std::uint64_t>> best_sector(const RayCells& rays, 
     next_heading();
     int count = 0;
     for (const int k : sector_rays[static_cast<std::size_t>(h)]) {
-      for (std::uint32_t i = rays.begin(k); i < rays.end[static_cast<std::size_t>(k)]; ++i) count += fresh(rays.keys[i]) ? 1 : 0;
+      for (std::uint32_t i = rays.begin(k); i < rays.end[static_cast<std::size_t>(k)]; ++i) count += fresh(i) ? 1 : 0;
     }
     if (count > best_count) best = h, best_count = count;
   }
@@ -200,7 +224,7 @@ std::pair<double, std::vector<std::uint64_t>> best_sector(const RayCells& rays, 
   cells.reserve(static_cast<std::size_t>(best_count));
   for (const int k : sector_rays[static_cast<std::size_t>(best)]) {
     for (std::uint32_t i = rays.begin(k); i < rays.end[static_cast<std::size_t>(k)]; ++i) {
-      if (fresh(rays.keys[i])) cells.push_back(rays.keys[i]);
+      if (fresh(i)) cells.push_back(rays.keys[i]);
     }
   }
   std::sort(cells.begin(), cells.end());
@@ -240,7 +264,8 @@ ViewpointEvaluator::ViewpointEvaluator(ViewpointParams params, double resolution
                                                                        : mapping::CellState::kUnknown;
   RayCells rays;
   cast_coverage_rays(
-      centre, ray_reach_, nullptr, CellIndex{0, 0}, RawLayers{}, params_, resolution_, [&](const CellIndex&) { return world; },
+      centre, ray_reach_, nullptr, Window{CellIndex{0, 0}, window_half_}, RawLayers{}, params_, resolution_,
+      [&](const CellIndex&) { return world; },
       [](const CellIndex&) { return false; }, rays);
   std::vector<std::uint64_t> cells;
   for (int k = 0; k < params_.rays; ++k) {
@@ -292,12 +317,11 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
   out.position = v;
   RayScratch& scratch = scratch_for(window_half_);
   const CellIndex vc = grid.to_index(v);
-  const int side = 2 * window_half_ + 1;
-  // True the first time cell c is seen since the last stamp change.
-  auto fresh = [&](std::uint64_t key) {
-    const CellIndex c = unpack_cell(key);
-    const int lx = c.x - vc.x + window_half_, ly = c.y - vc.y + window_half_;
-    auto& st = scratch.stamp[static_cast<std::size_t>(ly) * static_cast<std::size_t>(side) + static_cast<std::size_t>(lx)];
+  // Per-thread, so the buffer keeps its capacity from one evaluation to the next.
+  thread_local RayCells rays;
+  // True the first time counted cell i is seen since the last stamp change.
+  auto fresh = [&](std::uint32_t i) {
+    auto& st = scratch.stamp[rays.local[i]];
     if (st == scratch.id) return false;
     st = scratch.id;
     return true;
@@ -305,15 +329,13 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
   const mapping::OccupancyGrid::StateView view = grid.state_view();
   auto state = [&](const CellIndex& c) { return view.state(c); };
   auto covered = [&](const CellIndex& c) __attribute__((always_inline)) { return camera == nullptr || camera->covered(c); };
-  // Per-thread, so the buffer keeps its capacity from one evaluation to the next.
-  thread_local RayCells rays;
   // Sampled viewpoints are cell centres; anything else is walked ray by ray.
   const bool centred = grid.to_world(vc) == v && mapping::CentredWalks::usable(vc);
-  cast_coverage_rays(v, ray_reach_, centred ? walks_.get() : nullptr, vc, RawLayers{view, camera}, params_,
+  cast_coverage_rays(v, ray_reach_, centred ? walks_.get() : nullptr, Window{vc, window_half_}, RawLayers{view, camera}, params_,
                      resolution_, state, covered, rays);
   if (all_around(params_)) {
     for (std::uint32_t i = 0; i < rays.end.back(); ++i) {
-      if (fresh(rays.keys[i])) out.unknown_cells.push_back(rays.keys[i]);
+      if (fresh(i)) out.unknown_cells.push_back(rays.keys[i]);
     }
   } else {
     auto [heading, cells] = best_sector(rays, sector_rays_, fresh, [&] { scratch_for(window_half_); });
