@@ -326,6 +326,8 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
     st = scratch.id;
     return true;
   };
+  // With camera_mode off no known cell counts, so the camera layer is never read.
+  if (params_.camera_mode == CameraCoverageMode::kOff) camera = nullptr;
   const mapping::OccupancyGrid::StateView view = grid.state_view();
   auto state = [&](const CellIndex& c) { return view.state(c); };
   auto covered = [&](const CellIndex& c) __attribute__((always_inline)) { return camera == nullptr || camera->covered(c); };
