@@ -7,7 +7,7 @@
 // frontier, paths to any reached cell.
 //
 // Search buffers cover a window of +-max_distance around the source (clipped to the grid) and are
-// reused between computations. The queue is a ring of buckets 1/8 cell-length wide: every move
+// reused between computations. The queue is a ring of buckets 1/128 cell-length wide: every move
 // costs at least one cell, so when a bucket comes up no cell in it can still improve (exact
 // Dijkstra without a heap); each small bucket is sorted so cells come out in distance order. Errors
 // (STYLE §5): an unreachable cell is std::nullopt; invalid options, non-finite input or querying a
@@ -98,8 +98,8 @@ class DistanceField {
   std::vector<std::uint32_t> parent_;
   /// Buckets per cell of distance (a power of two, so the scaling is exact) and ring size, which
   /// must exceed (1 + sqrt 2) cells of buckets: a relaxation never lands farther ahead.
-  static constexpr double kBucketsPerCell = 8.0;
-  static constexpr std::size_t kBuckets = 32;
+  static constexpr double kBucketsPerCell = 128.0;
+  static constexpr std::size_t kBuckets = 512;
   std::vector<OpenNode> buckets_[kBuckets];
   /// Window offsets of the reached cells, nearest first: turned into cells only when asked (most
   /// searches look at the first few).

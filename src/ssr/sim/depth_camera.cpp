@@ -90,6 +90,7 @@ double nominal_pixel_scale(int width, int height) {
 
 PointCloud DepthImage::valid_points() const {
   PointCloud out;
+  out.reserve(depth.size());
   for (std::size_t i = 0; i < depth.size(); ++i) {
     if (depth[i] > 0.0f) out.push_back(points_world[i]);
   }
