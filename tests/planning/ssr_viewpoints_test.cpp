@@ -3,7 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
+#include <vector>
+
+#include "ssr/core/random.hpp"
+#include "ssr/mapping/grid_raytrace.hpp"
 
 namespace ssr::planning::ssr_planner {
 namespace {
@@ -275,6 +281,75 @@ TEST(SsrViewpoints, CameraCoverageModesChooseWhichKnownCellsCount) {
   // kCells also counts the 4 × 4 free cells before the walls and the 4 × 9 free cells before the unknown.
   p.camera_mode = CameraCoverageMode::kCells;
   EXPECT_EQ(ViewpointEvaluator(p, 0.1).evaluate(grid, &cam, cloud, {0.05, 0.05}).coverage, 6 + 2 + 1 + 2 * 4 + 2 * 9);
+}
+
+// S_cov's cells as the rule reads (viewpoints.hpp): every ray stepped with SegmentWalk from v,
+// unknown cells up to unknown_depth into unknown space, known cells the camera has not covered as
+// the mode says, a ray stopping after an occupied cell. Sorted, distinct.
+std::vector<std::uint64_t> stepped_coverage(const OccupancyGrid& grid, const CameraCoverage* camera,
+                                            const ViewpointParams& p, const Vec2& v) {
+  std::set<std::uint64_t> cells;
+  for (int k = 0; k < p.rays; ++k) {
+    const double a = 2.0 * M_PI * k / p.rays;
+    double unknown_start = -1.0;
+    for (mapping::SegmentWalk w(v, v + Vec2{std::cos(a), std::sin(a)} * p.sensor_range, grid.resolution());;) {
+      const CellIndex c{w.x, w.y};
+      const CellState s = grid.state(c);
+      if (s == CellState::kUnknown) {
+        const double along = w.t_enter * p.sensor_range;
+        if (unknown_start < 0) unknown_start = along;
+        if (along - unknown_start > p.unknown_depth) break;
+        cells.insert(pack_cell(c));
+      } else {
+        const bool mode_counts = p.camera_mode == CameraCoverageMode::kCells ||
+                                 (p.camera_mode == CameraCoverageMode::kSurfaces && s == CellState::kOccupied);
+        const bool covered = camera == nullptr || camera->covered(c);
+        if (mode_counts && !covered) cells.insert(pack_cell(c));
+        if (s == CellState::kOccupied) break;
+      }
+      if (!w.advance()) break;
+    }
+  }
+  return {cells.begin(), cells.end()};
+}
+
+TEST(SsrViewpoints, CellCentresCountWhatSteppingEveryRayCounts) {
+  // Random rooms of unknown, free and occupied cells with a camera layer that has seen part of them;
+  // viewpoints on cell centres all over the grid (rays inside it, crossing its edges, far from the
+  // origin), 120 rays of 4 m as configured: the precomputed walks must count exactly what stepping
+  // every ray counts, in every camera mode.
+  Rng rng(17);
+  int compared = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    OccupancyGrid grid;
+    const CellIndex origin{trial % 2 == 0 ? 0 : 700000, trial % 3 == 0 ? 0 : -900000};
+    for (int y = -60; y <= 60; ++y) {
+      for (int x = -60; x <= 60; ++x) {
+        const double u = rng.uniform();
+        if (u < 0.75) grid.set_cell({origin.x + x, origin.y + y}, u < 0.68 ? CellState::kFree : CellState::kOccupied);
+      }
+    }
+    CameraCoverage camera(4.0, 1.5, 60);
+    for (int i = 0; i < 8; ++i) {
+      camera.update(grid, Pose2{grid.to_world({origin.x + rng.range(-50, 50), origin.y + rng.range(-50, 50)}).x,
+                                grid.to_world({origin.x, origin.y + rng.range(-50, 50)}).y, rng.uniform(-3.0, 3.0)});
+    }
+    for (const auto mode : {CameraCoverageMode::kOff, CameraCoverageMode::kSurfaces, CameraCoverageMode::kCells}) {
+      ViewpointParams p;
+      p.camera_mode = mode;
+      p.unknown_depth = 0.5 + 0.25 * trial;  // 1.0 (the configured depth) in trial 2: the axis ties
+      const ViewpointEvaluator evaluator(p, grid.resolution());
+      const SemanticIndex cloud;
+      for (int i = 0; i < 25; ++i) {
+        const Vec2 v = grid.to_world({origin.x + rng.range(-70, 70), origin.y + rng.range(-70, 70)});
+        auto counted = evaluator.evaluate(grid, &camera, cloud, v).unknown_cells;
+        std::sort(counted.begin(), counted.end());
+        ASSERT_EQ(counted, stepped_coverage(grid, &camera, p, v)) << "trial " << trial << " viewpoint " << i;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 6 * 3 * 25);
 }
 
 }  // namespace
