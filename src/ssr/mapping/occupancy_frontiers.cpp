@@ -53,12 +53,12 @@ std::vector<std::uint8_t> member_marks(const OccupancyGrid& grid, const IsMember
 }
 
 // 8-connected clusters of the cells marked 1 in `mark` (row-major over the grid), in a
-// deterministic order (by the first cell in row-major order).
+// deterministic order (by the first cell in row-major order). Marks: 0 = not a member, 1 = member
+// not yet assigned, 2 = assigned to a cluster.
 std::vector<FrontierCluster> clusters(const OccupancyGrid& grid, std::vector<std::uint8_t> mark, std::size_t min_size) {
   std::vector<FrontierCluster> out;
   if (grid.width() <= 0 || grid.height() <= 0) return out;
   const CellIndex lo = grid.min_index(), hi = grid.max_index();
-  // 0 = not a member, 1 = member not yet assigned, 2 = assigned to a cluster.
   std::vector<CellIndex> stack;
   for (int y = lo.y; y <= hi.y; ++y) {
     for (int x = lo.x; x <= hi.x; ++x) {

@@ -28,15 +28,18 @@ struct RayCells {
 struct CoverageRule {
   double unknown_depth;
   CameraCoverageMode camera_mode;
-  // `unknown_start`: metres along the ray where unknown space began (< 0: not yet).
-  bool visit(mapping::CellState s, bool covered, double along, double& unknown_start, bool& counts) const {
+  // `unknown_start`: metres along the ray where unknown space began (< 0: not yet). `covered()`
+  // is asked only for a known cell the mode would count.
+  template <typename Covered>
+  bool visit(mapping::CellState s, Covered&& covered, double along, double& unknown_start, bool& counts) const {
     if (s == mapping::CellState::kUnknown) {
       if (unknown_start < 0) unknown_start = along;
       counts = !(along - unknown_start > unknown_depth);
       return counts;
     }
-    counts = !covered && (camera_mode == CameraCoverageMode::kCells ||
-                          (camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied));
+    counts = (camera_mode == CameraCoverageMode::kCells ||
+              (camera_mode == CameraCoverageMode::kSurfaces && s == mapping::CellState::kOccupied)) &&
+             !covered();
     return s != mapping::CellState::kOccupied;
   }
 };
@@ -104,7 +107,7 @@ void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const map
           return false;
         }
       }
-      const bool more = rule.visit(s, cell_covered(w), w.along, unknown_start, counts);
+      const bool more = rule.visit(s, [&] { return cell_covered(w); }, w.along, unknown_start, counts);
       if (counts) {
         keys[n] = pack_cell({start.x + w.dx, start.y + w.dy});
         local[n++] = window.index(w.dx, w.dy);
@@ -155,7 +158,7 @@ void cast_coverage_rays(const Vec2& v, const std::vector<Vec2>& reach, const map
       bool counts = false;
       for (;;) {
         const CellIndex c{w.x, w.y};
-        const bool more = rule.visit(state(c), covered(c), w.t_enter * sensor_range, unknown_start, counts);
+        const bool more = rule.visit(state(c), [&] { return covered(c); }, w.t_enter * sensor_range, unknown_start, counts);
         if (counts) {
           keys[n] = pack_cell(c);
           local[n++] = window.index(c.x - start.x, c.y - start.y);
