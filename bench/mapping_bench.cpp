@@ -180,6 +180,18 @@ void BM_DistanceField(benchmark::State& state) {
 // From the middle of a central room: 15 m is a 30 m window; 60 m reaches the whole 30 x 30 m house.
 BENCHMARK(BM_DistanceField)->Arg(15)->Arg(60)->Unit(benchmark::kMillisecond);
 
+// The search is lazy: a path to a cell 2 m away (a kept goal) settles only the cells nearer than it.
+void BM_DistanceFieldNearbyPath(benchmark::State& state) {
+  const OccupancyGrid grid = house_30m();
+  ssr::mapping::DistanceField field;
+  const ssr::CellIndex goal = grid.to_index({14.5, 12.5});
+  for (auto _ : state) {
+    field.compute(grid, {12.5, 12.5}, {.max_distance = 60.0});
+    benchmark::DoNotOptimize(field.cell_path_to(goal));
+  }
+}
+BENCHMARK(BM_DistanceFieldNearbyPath)->Unit(benchmark::kMillisecond);
+
 void BM_FrontierClusters(benchmark::State& state) {
   OccupancyGrid grid;
   const Vec3 origin{0.3, -0.2, 0.4};

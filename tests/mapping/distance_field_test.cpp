@@ -67,6 +67,77 @@ TEST(DistanceField, ReachedCellsComeInNonDecreasingDistance) {
   }
 }
 
+// The search is lazy: each query settles cells only until it can answer. Whatever the queries and
+// their order, the answers must be those of the field searched to the end first.
+TEST(DistanceField, LazyQueriesInAnyOrderAnswerAsTheFullSearch) {
+  int fields = 0;
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    // No inflation, so that obstacles leave many corridors: wavefronts meet behind each obstacle,
+    // where a cell's first distance is often not its last.
+    OccupancyOptions bare;
+    bare.robot_radius = 0.0;
+    bare.inflation_margin = 0.0;
+    OccupancyGrid grid(bare);
+    fill(grid, 0, 0, 59, 59, CellState::kFree);
+    Rng cells(seed + 20);
+    for (int i = 0; i < 500; ++i) grid.set_cell({cells.range(0, 59), cells.range(0, 59)}, CellState::kOccupied);
+    DistanceFieldOptions options;
+    options.max_distance = 3.0;  // some free cells lie beyond the bound: never reached
+    CellIndex start{30, 30};
+    while (start.x < 59 && !grid.is_traversable(start)) ++start.x;
+    if (!grid.is_traversable(start)) continue;
+    const Vec2 source = grid.to_world(start);
+    DistanceField full;
+    ASSERT_TRUE(full.compute(grid, source, options));
+    const std::vector<CellIndex> order = full.reached();
+    if (order.size() < 100u) continue;
+
+    DistanceField lazy;
+    ASSERT_TRUE(lazy.compute(grid, source, options));
+    Rng rng(seed);
+    // Every cell and a margin around the grid in random order, then, on a fresh search, each cell
+    // in settle order followed by its neighbours: queried just after the cell gave them a first,
+    // perhaps not yet final, distance.
+    std::vector<CellIndex> queries;
+    for (int y = -2; y <= 61; ++y) {
+      for (int x = -2; x <= 61; ++x) queries.push_back({x, y});
+    }
+    for (std::size_t i = queries.size() - 1; i > 0; --i) std::swap(queries[i], queries[rng.below(i + 1)]);
+    const std::size_t fresh = queries.size();
+    for (const CellIndex& c : order) {  // (a cell never reached would settle everything)
+      queries.push_back(c);
+      for (const GridMove& m : kGridMoves) {
+        if (full.distance({c.x + m.dx, c.y + m.dy})) queries.push_back({c.x + m.dx, c.y + m.dy});
+      }
+    }
+    std::size_t reached = 0;
+    for (std::size_t q = 0; q < queries.size(); ++q) {
+      if (q == fresh) {
+        EXPECT_EQ(lazy.reached(), order);  // the same settle order, also after partial searches
+        ASSERT_TRUE(lazy.compute(grid, source, options));
+      }
+      const CellIndex& c = queries[q];
+      const auto d = lazy.distance(c);
+      ASSERT_EQ(d.has_value(), full.distance(c).has_value()) << c.x << "," << c.y;
+      if (d) {
+        ASSERT_EQ(*d, *full.distance(c)) << c.x << "," << c.y;
+        ASSERT_EQ(lazy.cell_path_to(c), full.cell_path_to(c)) << c.x << "," << c.y;
+        if (q < fresh) ++reached;
+      }
+      if (q < fresh && q % 64 == 0) {  // nearest-cell searches in between
+        const int column = static_cast<int>(q % 60);
+        auto in_column = [&](const CellIndex& x) { return x.x == column; };
+        ASSERT_EQ(lazy.nearest_reached(in_column), full.nearest_reached(in_column));
+      }
+    }
+    EXPECT_EQ(reached, order.size());  // the random pass asked every cell once
+    EXPECT_EQ(lazy.reached(), order);  // the same settle order, also after partial searches
+    EXPECT_EQ(lazy.reached_count(), order.size());
+    ++fields;
+  }
+  EXPECT_GE(fields, 4);
+}
+
 TEST(DistanceField, StopsAtTheDistanceBound) {
   OccupancyGrid grid;
   fill(grid, 0, 0, 99, 0,

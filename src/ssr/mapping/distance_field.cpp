@@ -65,6 +65,10 @@ bool DistanceField::compute(const OccupancyGrid& grid, const Vec2& source,
   if (!is_finite(source)) throw Error("DistanceField::compute: source is not finite");
   valid_ = false;
   reached_.clear();
+  for (auto& bucket : buckets_) bucket.clear();
+  bucket_ = next_ = pending_ = 0;
+  sorted_ = false;
+  last_ = {-1.0, 0};
   win_w_ = win_h_ = 0;
   unknown_ok_ = options.unknown_is_traversable;
   source_ = source;
@@ -103,72 +107,97 @@ bool DistanceField::compute(const OccupancyGrid& grid, const Vec2& source,
     }
   }
 
-  // Local offsets of the 8 moves and of the two cells a diagonal passes between.
   const std::ptrdiff_t w = win_w_;
-  std::ptrdiff_t step[8];
-  std::ptrdiff_t side_a[8];
-  std::ptrdiff_t side_b[8];
   for (std::size_t k = 0; k < kGridMoves.size(); ++k) {
-    step[k] = kGridMoves[k].dy * w + kGridMoves[k].dx;
-    side_a[k] = kGridMoves[k].dx;
-    side_b[k] = kGridMoves[k].dy * w;
+    step_[k] = kGridMoves[k].dy * w + kGridMoves[k].dx;
+    side_a_[k] = kGridMoves[k].dx;
+    side_b_[k] = kGridMoves[k].dy * w;
   }
-  const double max_cells = options.max_distance / resolution_;
-  for (auto& bucket : buckets_) bucket.clear();
-  auto bucket_of = [](double d) {
-    return static_cast<std::size_t>(d * kBucketsPerCell) % kBuckets;
-  };
+  max_cells_ = options.max_distance / resolution_;
   const auto s_off = static_cast<std::uint32_t>(local(source_cell_));
   dist_[s_off] = 0.0;
   parent_[s_off] = kNoParent;
   buckets_[0].push_back({0.0, s_off});
-  std::size_t pending = 1;  // entries in all buckets, including stale ones
-  auto by_distance = [](const OpenNode& a, const OpenNode& b) {
-    return a.d != b.d ? a.d < b.d : a.offset < b.offset;
-  };
-  for (std::size_t k = 0; pending > 0; ++k) {
-    std::vector<OpenNode>& bucket = buckets_[k % kBuckets];
-    if (bucket.empty()) continue;
-    // Moves cost >= 1 cell = kBucketsPerCell buckets, so relaxations from this bucket land in
-    // later buckets and nothing can improve it any more: it is final.
-    std::sort(bucket.begin(), bucket.end(), by_distance);
-    for (const OpenNode& node : bucket) {
-      if (node.d > dist_[node.offset]) continue;  // stale: improved later into an earlier bucket
-      reached_.push_back(node.offset);
-      const auto here = static_cast<std::ptrdiff_t>(node.offset);
-      for (std::size_t m = 0; m < kGridMoves.size(); ++m) {
-        const std::ptrdiff_t next = here + step[m];
-        if (!passable_[static_cast<std::size_t>(next)]) continue;
-        if (m >= 4 && (!passable_[static_cast<std::size_t>(here + side_a[m])] ||
-                       !passable_[static_cast<std::size_t>(here + side_b[m])])) {
-          continue;  // moves 4..7 are the diagonals: no corner cutting
-        }
-        const double nd = node.d + kGridMoves[m].cost;
-        double& best = dist_[static_cast<std::size_t>(next)];
-        if (nd >= best || nd > max_cells) continue;
-        best = nd;
-        parent_[static_cast<std::size_t>(next)] = node.offset;
-        buckets_[bucket_of(nd)].push_back({nd, static_cast<std::uint32_t>(next)});
-        ++pending;
-      }
-    }
-    pending -= bucket.size();
-    bucket.clear();
-  }
+  pending_ = 1;
   valid_ = true;
   return true;
 }
 
+bool DistanceField::settle_next() const {
+  auto bucket_of = [](double d) {
+    return static_cast<std::size_t>(d * kBucketsPerCell) % kBuckets;
+  };
+  auto by_distance = [](const OpenNode& a, const OpenNode& b) {
+    return a.d != b.d ? a.d < b.d : a.offset < b.offset;
+  };
+  for (; pending_ > 0; ++bucket_) {
+    std::vector<OpenNode>& bucket = buckets_[bucket_ % kBuckets];
+    if (bucket.empty()) continue;
+    // Moves cost >= 1 cell = kBucketsPerCell buckets, so relaxations from this bucket land in
+    // later buckets and nothing can improve it any more: it is final.
+    if (!sorted_) {
+      std::sort(bucket.begin(), bucket.end(), by_distance);
+      sorted_ = true;
+    }
+    while (next_ < bucket.size()) {
+      const OpenNode node = bucket[next_++];
+      if (node.d > dist_[node.offset]) continue;  // stale: improved later into an earlier bucket
+      reached_.push_back(node.offset);
+      last_ = node;
+      const auto here = static_cast<std::ptrdiff_t>(node.offset);
+      for (std::size_t m = 0; m < kGridMoves.size(); ++m) {
+        const std::ptrdiff_t next = here + step_[m];
+        if (!passable_[static_cast<std::size_t>(next)]) continue;
+        if (m >= 4 && (!passable_[static_cast<std::size_t>(here + side_a_[m])] ||
+                       !passable_[static_cast<std::size_t>(here + side_b_[m])])) {
+          continue;  // moves 4..7 are the diagonals: no corner cutting
+        }
+        const double nd = node.d + kGridMoves[m].cost;
+        double& best = dist_[static_cast<std::size_t>(next)];
+        if (nd >= best || nd > max_cells_) continue;
+        best = nd;
+        parent_[static_cast<std::size_t>(next)] = node.offset;
+        buckets_[bucket_of(nd)].push_back({nd, static_cast<std::uint32_t>(next)});
+        ++pending_;
+      }
+      return true;
+    }
+    pending_ -= bucket.size();
+    bucket.clear();
+    next_ = 0;
+    sorted_ = false;
+  }
+  return false;
+}
+
+void DistanceField::settle_until(std::uint32_t offset) const {
+  // Cells settle in (distance, offset) order, and a settled cell's distance is final.
+  auto settled = [&] {
+    const double d = dist_[offset];
+    return d != kUnreached && (d < last_.d || (d == last_.d && offset <= last_.offset));
+  };
+  while (!settled() && settle_next()) {
+  }
+}
+
+std::size_t DistanceField::reached_count() const {
+  while (settle_next()) {
+  }
+  return reached_.size();
+}
+
 std::vector<CellIndex> DistanceField::reached() const {
   std::vector<CellIndex> cells;
-  cells.reserve(reached_.size());
+  cells.reserve(reached_count());
   for (const std::uint32_t offset : reached_) cells.push_back(cell_at(offset));
   return cells;
 }
 
 std::optional<double> DistanceField::distance(const CellIndex& c) const {
   if (!valid_ || !in_window(c)) return std::nullopt;
-  const double d = dist_[local(c)];
+  const auto offset = static_cast<std::uint32_t>(local(c));
+  settle_until(offset);
+  const double d = dist_[offset];
   if (d == kUnreached) return std::nullopt;
   return d * resolution_;
 }

@@ -7,7 +7,10 @@
 // frontier, paths to any reached cell.
 //
 // Search buffers cover a window of +-max_distance around the source (clipped to the grid) and are
-// reused between computations. The queue is a ring of buckets 1/128 cell-length wide: every move
+// reused between computations. The search is lazy: compute() prepares it, and each query settles
+// cells, in the order a full search settles them, only until it can answer (a path to a nearby
+// goal settles few; reached() and a cell never reached settle all). The answers are those of a full
+// search; the const queries change the search state, so one field is not for concurrent queries. The queue is a ring of buckets 1/128 cell-length wide: every move
 // costs at least one cell, so when a bucket comes up no cell in it can still improve (exact
 // Dijkstra without a heap); each small bucket is sorted so cells come out in distance order. Errors
 // (STYLE §5): an unreachable cell is std::nullopt; invalid options, non-finite input or querying a
@@ -51,12 +54,12 @@ class DistanceField {
   std::optional<double> distance_to(const Vec2& p) const;
   /// Every reached cell, in order of increasing distance (the source cell first).
   std::vector<CellIndex> reached() const;
-  std::size_t reached_count() const { return reached_.size(); }
+  std::size_t reached_count() const;
   /// The nearest reached cell satisfying `pred(CellIndex)`, e.g. a cell next to a frontier.
   template <typename Pred>
   std::optional<CellIndex> nearest_reached(Pred&& pred) const {
-    for (const std::uint32_t offset : reached_) {
-      const CellIndex c = cell_at(offset);
+    for (std::size_t i = 0; i < reached_.size() || settle_next(); ++i) {
+      const CellIndex c = cell_at(reached_[i]);
       if (pred(c)) return c;
     }
     return std::nullopt;
@@ -73,6 +76,10 @@ class DistanceField {
     double d;
     std::uint32_t offset;
   };
+  /// Settles the next cell of the search (appends it to reached_); false once none is left.
+  bool settle_next() const;
+  /// Settles cells until the one at window offset `offset` is settled or none is left.
+  void settle_until(std::uint32_t offset) const;
   bool in_window(const CellIndex& c) const;
   CellIndex cell_at(std::uint32_t offset) const {
     const auto w = static_cast<std::uint32_t>(win_w_);
@@ -94,16 +101,27 @@ class DistanceField {
   int win_w_ = 0;
   int win_h_ = 0;
   std::vector<std::uint8_t> passable_;
-  std::vector<double> dist_;
-  std::vector<std::uint32_t> parent_;
+  // Local offsets of the 8 moves and of the two cells a diagonal passes between.
+  std::ptrdiff_t step_[8] = {};
+  std::ptrdiff_t side_a_[8] = {};
+  std::ptrdiff_t side_b_[8] = {};
+  double max_cells_ = 0.0;  ///< the distance bound in cells
+  // The search state, advanced by the queries.
+  mutable std::vector<double> dist_;
+  mutable std::vector<std::uint32_t> parent_;
   /// Buckets per cell of distance (a power of two, so the scaling is exact) and ring size, which
   /// must exceed (1 + sqrt 2) cells of buckets: a relaxation never lands farther ahead.
   static constexpr double kBucketsPerCell = 128.0;
   static constexpr std::size_t kBuckets = 512;
-  std::vector<OpenNode> buckets_[kBuckets];
-  /// Window offsets of the reached cells, nearest first: turned into cells only when asked (most
+  mutable std::vector<OpenNode> buckets_[kBuckets];
+  mutable std::size_t bucket_ = 0;    ///< the bucket being settled (counts on past the ring size)
+  mutable std::size_t next_ = 0;      ///< its entries settled or skipped so far
+  mutable bool sorted_ = false;       ///< it has been sorted
+  mutable std::size_t pending_ = 0;   ///< entries in all buckets, including stale ones
+  mutable OpenNode last_{-1.0, 0};    ///< the last cell settled: a cell is settled iff it comes no later
+  /// Window offsets of the settled cells, nearest first: turned into cells only when asked (most
   /// searches look at the first few).
-  std::vector<std::uint32_t> reached_;
+  mutable std::vector<std::uint32_t> reached_;
 };
 
 }  // namespace ssr::mapping
