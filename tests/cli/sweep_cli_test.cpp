@@ -2,13 +2,13 @@
 // `ssrzson sweep` and sharded `eval` through the CLI, without a cluster (tests/slurm/ has one): an
 // empty shard exits 0 and still merges, sweep writes its script and refuses bad input with exit 2.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
 #include "cli/cli_runner.hpp"
 #include "ssr/core/file_io.hpp"
+#include "support/test_support.hpp"
 
 namespace sweep_cli_test {
 
@@ -18,12 +18,7 @@ using ssr::testing::run_cli;
 
 const std::string kScene = std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/two_rooms.json";
 
-fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("ssr_sweep_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return ssr::test_support::scratch_dir("sweep_cli_" + name); }
 
 // Two episodes in two_rooms.json.
 std::string make_episodes(const fs::path& dir) {

@@ -1,24 +1,19 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Episodes, a deterministic fake episode runner and settings for harness tests.
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "ssr/eval/harness.hpp"
+#include "support/test_support.hpp"
 
 namespace ssr::eval {
 
 namespace fs = std::filesystem;
 
-inline fs::path fresh_dir(const std::string& name) {
-  const auto dir =
-      fs::temp_directory_path() / ("ssr_harness_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+inline fs::path fresh_dir(const std::string& name) { return test_support::absent_scratch_path("harness_test_" + name); }
 
 inline std::vector<Episode> make_episodes(int n) {
   std::vector<Episode> out;

@@ -14,6 +14,7 @@
 #include "ssr/eval/commands.hpp"
 #include "ssr/eval/episode_generator.hpp"
 #include "ssr/sim/house_generator.hpp"
+#include "support/test_support.hpp"
 
 namespace ssr::eval {
 namespace {
@@ -124,8 +125,7 @@ TEST(Runner, SameSeedSameTrajectory) {
 }
 
 TEST(RunCommand, WritesTrajectoryAndTopdown) {
-  const fs::path out = fs::temp_directory_path() / ("ssr_run_cmd_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const fs::path out = test_support::absent_scratch_path("run_cmd");
   RunCommand c;
   c.scene = fixture_path("two_rooms");
   c.instruction = "Where is the TV?";
@@ -143,8 +143,7 @@ TEST(RunCommand, WritesTrajectoryAndTopdown) {
 }
 
 TEST(RunCommand, WritesPlannerPicturesEveryKCyclesAndAtTheEnd) {
-  const fs::path out = fs::temp_directory_path() / ("ssr_run_fig_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const fs::path out = test_support::absent_scratch_path("run_fig");
   RunCommand c;
   c.scene = fixture_path("two_rooms");
   c.instruction = "Where is the TV?";
@@ -205,9 +204,7 @@ TEST(PlannerVariant, ParsesBaseAndAssignments) {
 }
 
 TEST(EvalCommand, VariantsAreNamedInResultsAndReports) {
-  const fs::path dir = fs::temp_directory_path() / ("ssr_eval_variants_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_support::scratch_dir("eval_variants");
   const auto truth = std::make_shared<const SceneTruth>(sim::load_scene(fixture_path("two_rooms")));
   auto episodes = episodes_for(truth, 2, 3);
   for (auto& e : episodes) e.scene = fixture_path("two_rooms");
@@ -235,8 +232,8 @@ TEST(EvalCommand, VariantsAreNamedInResultsAndReports) {
 
 TEST(RunCommand, CliRunWritesTheFiles) {
   if (!fs::exists(SSR_CLI_PATH)) GTEST_SKIP() << "ssrzson not built at " << SSR_CLI_PATH;
-  const fs::path out = fs::temp_directory_path() / ("ssr_cli_run_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const fs::path out = test_support::absent_scratch_path("cli_run");
+  test_support::remove_at_exit(out.string() + ".log");
   const std::string cmd = std::string(SSR_CLI_PATH) + " run --scene " + fixture_path("two_rooms") +
                           " --instruction 'Help me find the sofa' --planner oracle --start 2.5,1.2,0 --out " +
                           out.string() + " > " + (out.string() + ".log") + " 2>&1";
