@@ -9,12 +9,13 @@
 // Search buffers cover a window of +-max_distance around the source (clipped to the grid) and are
 // reused between computations. The search is lazy: compute() prepares it, and each query settles
 // cells, in the order a full search settles them, only until it can answer (a path to a nearby
-// goal settles few; reached() and a cell never reached settle all). The answers are those of a full
-// search; the const queries change the search state, so one field is not for concurrent queries. The queue is a ring of buckets 1/128 cell-length wide: every move
-// costs at least one cell, so when a bucket comes up no cell in it can still improve (exact
-// Dijkstra without a heap); each small bucket is sorted so cells come out in distance order. Errors
-// (STYLE §5): an unreachable cell is std::nullopt; invalid options, non-finite input or querying a
-// path on a grid that changed since compute() throw.
+// goal settles few; reached() and a cell never reached settle all). The answers are those of a
+// full search; the const queries change the search state, so one field is not for concurrent
+// queries. The queue is a ring of buckets 1/128 cell-length wide: every move costs at least one
+// cell, so when a bucket comes up no cell in it can still improve (exact Dijkstra without a heap);
+// each small bucket is sorted so cells come out in distance order. Errors (STYLE §5): an
+// unreachable cell is std::nullopt; invalid options, non-finite input or querying a path on a grid
+// that changed since compute() throw.
 #include <cstdint>
 #include <optional>
 #include <string>
