@@ -126,7 +126,9 @@ def hold_jump_and_terrain(rospy):
         robot.terrain_pub.publish(ring)
         robot.step()
         time.sleep(0.2)
-    inside = robot.way_points[first:]
+    # A way point of the jump above can still arrive after `first` on a loaded machine: it lies at
+    # the far pose, not at this one.
+    inside = [w for w in robot.way_points[first:] if distance(w, far) > 10.0]
     if not inside:
         rt.fail("no /way_point with the terrain ring", node)
     worst = max(distance(w, ROBOT) for w in inside)
