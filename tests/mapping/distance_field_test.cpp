@@ -17,8 +17,8 @@ namespace {
 using test::centre;
 using test::fill;
 
-OccupancyGrid cluttered_grid(std::uint64_t seed, int n, int obstacles) {
-  OccupancyGrid grid;
+OccupancyGrid cluttered_grid(std::uint64_t seed, int n, int obstacles, const OccupancyOptions& options = {}) {
+  OccupancyGrid grid(options);
   fill(grid, 0, 0, n - 1, n - 1, CellState::kFree);
   Rng rng(seed);
   for (int i = 0; i < obstacles; ++i)
@@ -77,10 +77,7 @@ TEST(DistanceField, LazyQueriesInAnyOrderAnswerAsTheFullSearch) {
     OccupancyOptions bare;
     bare.robot_radius = 0.0;
     bare.inflation_margin = 0.0;
-    OccupancyGrid grid(bare);
-    fill(grid, 0, 0, 59, 59, CellState::kFree);
-    Rng cells(seed + 20);
-    for (int i = 0; i < 500; ++i) grid.set_cell({cells.range(0, 59), cells.range(0, 59)}, CellState::kOccupied);
+    const OccupancyGrid grid = cluttered_grid(seed + 20, 60, 500, bare);
     DistanceFieldOptions options;
     options.max_distance = 3.0;  // some free cells lie beyond the bound: never reached
     CellIndex start{30, 30};
