@@ -23,6 +23,9 @@ void setup(CLI::App& root) {
                 "EVALUATION ONLY: an upper bound that reads the ground truth (shortest path to the "
                 "goal); not a "
                 "deployable planner");
+    std::printf("%-*s  %s\n", static_cast<int>(width), "room_oracle",
+                "EVALUATION ONLY: a bound, ssr with the room look-ahead fed the true room types "
+                "(reads ground truth); not a deployable planner");
   });
 }
 

@@ -126,6 +126,18 @@ TEST(Report, MarkdownShowsNamesFromResultsFilesAsText) {
   EXPECT_EQ(md.find("]("), md.find("\\](") + 1);  // every "](" is escaped: no link can form
 }
 
+TEST(Report, MarkdownMarksTheBoundsThatReadGroundTruth) {
+  std::vector<EpisodeResult> results{make_result("oracle", "e0", true, 1.0, "bed"),
+                                     make_result("room_oracle+lambda2=0", "e0", true, 1.0, "bed"),
+                                     make_result("ssr", "e0", true, 1.0, "bed")};
+  ReportOptions options;
+  options.bootstrap.resamples = 20;
+  const auto md = report_to_markdown(build_report(results, {"oracle", "room_oracle+lambda2=0", "ssr"}, options));
+  EXPECT_NE(md.find("| oracle (upper bound) | 1 (1) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| room_oracle+lambda2=0 (bound: true rooms) | 1 (1) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ssr | 1 (1) |"), std::string::npos) << md;
+}
+
 TEST(Report, AnUnknownReferenceAskedForIsRefused) {
   ReportOptions options;
   options.bootstrap.resamples = 20;

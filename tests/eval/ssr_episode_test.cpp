@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "ssr/eval/episode_generator.hpp"
+#include "ssr/eval/room_oracle.hpp"
 #include "ssr/eval/runner.hpp"
 #include "ssr/sim/house_generator.hpp"
 #include "ssr/sim/scene.hpp"
@@ -67,8 +68,12 @@ struct FirstRoom {
   int steps = 0;
 };
 
-FirstRoom run_sink_hint(const std::string& planner, std::uint64_t seed, const std::string& config = "") {
-  const SceneTruth truth(sim::load_scene(std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/sink_hint.json"));
+// `bare_bathroom`: the bathroom's objects removed (the WC's toilet stays), so nothing seen tells it apart.
+FirstRoom run_sink_hint(const std::string& planner, std::uint64_t seed, const std::string& config = "",
+                        bool bare_bathroom = false) {
+  sim::Scene scene = sim::load_scene(std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/sink_hint.json");
+  if (bare_bathroom) std::erase_if(scene.objects, [](const sim::Object& o) { return o.room == "bath"; });
+  const SceneTruth truth(std::move(scene));
   Episode e;
   e.id = "sink_hint";
   e.scene = "sink_hint.json";
@@ -144,6 +149,28 @@ TEST(SsrEpisode, ViewpointLookaheadDrawsTheRobotIntoTheBathroom) {
   // Measured: bathroom first 3/3; success in 44 and 50 steps, seed 2 not found within the budget.
   EXPECT_GE(bath, 2);
   EXPECT_GE(success, 2);
+}
+
+// The room_oracle bound knows the rooms: with the bathroom emptied it still enters it first, where
+// the geometric twin takes the nearer bedroom (RelatedObjectsDrawTheRobotTowardTheTarget).
+TEST(SsrEpisode, RoomOracleEntersTheTrueBathroomWithNothingInIt) {
+  int oracle_bath = 0, twin_bath = 0, inferred_bath = 0;
+  const std::string config = YAML::Dump(room_oracle_config(YAML::Node()));
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const FirstRoom o = run_sink_hint(kRoomOracle, seed, config, true);
+    const FirstRoom t = run_sink_hint("ssr_geometric", seed, "", true);
+    const FirstRoom l = run_sink_hint("ssr", seed, config, true);  // the same look-ahead, rooms inferred
+    std::printf("seed %llu: room_oracle %s first, %s in %d steps; ssr_geometric %s first; look-ahead %s first\n",
+                static_cast<unsigned long long>(seed), o.bathroom_first ? "bathroom" : "bedroom",
+                o.success ? "success" : "failure", o.steps, t.bathroom_first ? "bathroom" : "bedroom",
+                l.bathroom_first ? "bathroom" : "bedroom");
+    oracle_bath += o.bathroom_first ? 1 : 0;
+    twin_bath += t.bathroom_first ? 1 : 0;
+    inferred_bath += l.bathroom_first ? 1 : 0;
+  }
+  EXPECT_GE(oracle_bath, 2);
+  EXPECT_LE(twin_bath, 1) << "the geometric preference changed: the test no longer separates the two";
+  EXPECT_LE(inferred_bath, 1) << "the emptied bathroom still tells itself apart: the test no longer needs the truth";
 }
 
 TEST(SsrEpisode, PaperPlannerRunsAsWritten) {

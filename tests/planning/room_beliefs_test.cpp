@@ -121,6 +121,33 @@ TEST(RoomBeliefs, ARegionsBeliefAndItsNeighboursPrior) {
   EXPECT_NEAR(beliefs.default_match(), 1.0 / 3, 1e-12);
 }
 
+// The room_oracle bound's beliefs: the mix of the true room types at a 5 x 5 grid of points.
+TEST(RoomBeliefs, TrueRoomsGiveTheMixOfTypesAtAGridOfPointsAndIgnoreObjects) {
+  RoomModel m(tiny(), "sink");  // P(r | sink) = (0, .5, .5), max .5
+  RoomBeliefs beliefs(m);
+  const mapping::SubregionGrid regions(4.0, 8);
+  const Box2 b = regions.bounds({0, 0});
+  // Points at 0.4, 1.2, 2.0, 2.8, 3.6 m into the region: columns 1-2 a bathroom, column 3 a type the
+  // knowledge base does not list (not counted), columns 4-5 a bedroom; outside, no room.
+  beliefs.use_truth([&](const Vec2& p) -> std::string {
+    if (!b.contains(p)) return "";
+    const double x = p.x - b.min.x;
+    return x < 1.9 ? "bathroom" : x < 2.1 ? "pantry" : "bedroom";
+  });
+  // A stove seen in the region says kitchen; with the truth it is ignored.
+  beliefs.update(SemanticIndex({{{1, 1}, 0.5, "stove"}}), regions);
+  const auto own = beliefs.of({0, 0});
+  EXPECT_NEAR(own.belief[kBath], 0.5, 1e-12);  // 10 of the 20 counted points
+  EXPECT_NEAR(own.belief[kBed], 0.5, 1e-12);
+  EXPECT_NEAR(own.belief[kKitchen], 0.0, 1e-12);
+  EXPECT_NEAR(own.match, 0.5 * 0.5 / 0.5, 1e-12);
+  EXPECT_NEAR(beliefs.match_of({0, 0}), 0.5, 1e-12);
+  // No point in a room: uniform, (0 + .5 + .5) / 3 / .5.
+  EXPECT_NEAR(beliefs.match_of({3, 3}), 2.0 / 3, 1e-12);
+  EXPECT_EQ(m.room_index("kitchen"), std::optional<std::size_t>(kKitchen));
+  EXPECT_FALSE(m.room_index("pantry"));
+}
+
 TEST(RoomBeliefs, UnknownShareCountsTheRegionsUnknownCells) {
   mapping::OccupancyGrid grid;
   // Region [0, 4) x [0, 4) at 0.1 m: 1600 cells; 400 of them free.

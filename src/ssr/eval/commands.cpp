@@ -19,6 +19,7 @@
 #include "ssr/eval/map_layers.hpp"
 #include "ssr/eval/planner_figure.hpp"
 #include "ssr/eval/preset.hpp"
+#include "ssr/eval/room_oracle.hpp"
 #include "ssr/eval/splits.hpp"
 #include "ssr/eval/report.hpp"
 #include "ssr/eval/vocabulary.hpp"
@@ -306,7 +307,7 @@ HarnessReport run_eval_command(const EvalCommand& command) {
     for (const auto& assignment : variant.assignments) apply_override(config, assignment);
     specs[variant.label] = PlannerSpec{variant.base, config, reasoner, variant.label};
     if (variant.base == "oracle" && !variant.assignments.empty()) throw Error("eval: the oracle has no options");
-    if (variant.base != "oracle") planning::make_policy(variant.base, {config, reasoner, 0, sensor_description(options)});
+    if (variant.base != "oracle") planning::make_policy(planner_behind(variant.base), {config, reasoner, 0, sensor_description(options)});
   }
 
   RunSettings settings;

@@ -50,7 +50,7 @@ std::string main_table(const Report& report) {
   for (std::size_t k = 0; k < report.summaries.size(); ++k) {
     const auto& s = report.summaries[k];
     const auto& i = report.intervals[k];
-    const std::string label = s.planner == "oracle" ? "oracle (upper bound)" : markdown_text(s.planner);
+    const std::string label = planner_table_label(s.planner);
     md += "| " + label + " | " + std::to_string(s.episodes) + " (" + std::to_string(i.sr.houses) + ") | " +
           with_ci(i.sr, 1, 100.0) + " | " +
           with_ci(i.spl, 3) + " | " + with_ci(i.soft_spl, 3) + " | " + with_ci(i.dts, 2) + " | " +

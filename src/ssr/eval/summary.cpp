@@ -57,6 +57,12 @@ std::string markdown_text(const std::string& name) {
   return out;
 }
 
+std::string planner_table_label(const std::string& planner) {
+  if (planner == "oracle") return "oracle (upper bound)";
+  if (planner.rfind("room_oracle", 0) == 0) return markdown_text(planner) + " (bound: true rooms)";
+  return markdown_text(planner);
+}
+
 std::string failure_tables(const std::vector<PlannerSummary>& summaries) {
   std::vector<FailureClass> shown;
   for (const auto f : all_failure_classes()) {
@@ -224,7 +230,7 @@ std::string summary_to_markdown(const std::vector<PlannerSummary>& summaries) {
   md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
   md += waited ? "---:|\n" : "\n";
   for (const auto& s : summaries) {
-    const std::string label = s.planner == "oracle" ? "oracle (upper bound)" : markdown_text(s.planner);
+    const std::string label = planner_table_label(s.planner);
     md += "| " + label + " | " + std::to_string(s.episodes) + " | " + fixed(100.0 * s.sr, 1) + " | " +
           fixed(s.spl, 3) + " | " + fixed(s.soft_spl, 3) + " | " + fixed(s.dts, 2) + " | " + fixed(s.mean_steps, 1) +
           " | " + fixed(s.mean_collisions, 1) + " | " + fixed(s.planning_ms_mean, 2) + " | " +

@@ -56,6 +56,9 @@ std::vector<PlannerSummary> summarize(const std::vector<EpisodeResult>& results,
 /// could open a link, an image, inline HTML, a code span or a new table cell is backslash-escaped,
 /// and control characters (a newline would end a table row) are shown as \xNN.
 std::string markdown_text(const std::string& name);
+/// A planner's name in a results table: markdown_text, with the bounds that read ground truth
+/// marked ("oracle (upper bound)", "room_oracle... (bound: true rooms)").
+std::string planner_table_label(const std::string& planner);
 
 /// True when some step of some planner waited on an LLM (the tables then show "LLM wait ms (p95)").
 bool any_llm_wait(const std::vector<PlannerSummary>& summaries);

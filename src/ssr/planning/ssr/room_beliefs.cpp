@@ -88,8 +88,42 @@ double RoomModel::match(const std::vector<double>& belief) const {
   return std::min(1.0, m / top);
 }
 
+std::optional<std::size_t> RoomModel::room_index(const std::string& type) const {
+  const auto& rooms = kb_->rooms();
+  const auto it = std::find(rooms.begin(), rooms.end(), type);
+  if (it == rooms.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - rooms.begin());
+}
+
+void RoomBeliefs::use_truth(RoomTruth truth) {
+  truth_ = std::move(truth);
+  true_beliefs_.clear();
+}
+
+const RegionRoomBelief& RoomBeliefs::true_belief(const mapping::RegionIndex& r) const {
+  const auto cached = true_beliefs_.find(r);
+  if (cached != true_beliefs_.end()) return cached->second;
+  constexpr int kSide = 5;
+  const Box2 b = regions_->bounds(r);
+  RegionRoomBelief belief;
+  belief.belief.assign(model_->room_count(), 0.0);
+  for (int i = 0; i < kSide; ++i) {
+    for (int j = 0; j < kSide; ++j) {
+      const Vec2 p{b.min.x + (i + 0.5) / kSide * (b.max.x - b.min.x), b.min.y + (j + 0.5) / kSide * (b.max.y - b.min.y)};
+      if (const auto room = model_->room_index(truth_(p))) belief.belief[*room] += 1;
+    }
+  }
+  normalise(belief.belief);
+  belief.match = model_->match(belief.belief);
+  return true_beliefs_.emplace(r, std::move(belief)).first->second;
+}
+
 void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGrid& regions) {
   beliefs_.clear();
+  if (truth_) {
+    regions_ = &regions;
+    return;
+  }
   // L_R of every region, in a deterministic order.
   std::map<std::pair<int, int>, std::vector<std::string>> labels;
   for (const auto& p : cloud.points()) {
@@ -134,6 +168,7 @@ void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGri
 }
 
 RegionRoomBelief RoomBeliefs::of(const mapping::RegionIndex& r) const {
+  if (truth_ && regions_) return true_belief(r);
   const auto it = beliefs_.find(r);
   if (it != beliefs_.end()) return it->second;
   RegionRoomBelief b;
@@ -147,6 +182,7 @@ RoomBeliefs::RoomBeliefs(const RoomModel& model)
       default_match_(model.match(std::vector<double>(model.room_count(), 1.0 / static_cast<double>(model.room_count())))) {}
 
 double RoomBeliefs::match_of(const mapping::RegionIndex& r) const {
+  if (truth_ && regions_) return true_belief(r).match;
   const auto it = beliefs_.find(r);
   return it != beliefs_.end() ? it->second.match : default_match_;
 }

@@ -17,6 +17,7 @@
 //   value     v_R = m_R · u_R, u_R the unknown share of R's cells: the target is worth looking for
 //             only where the robot has not looked yet.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,6 +58,8 @@ class RoomModel {
   std::vector<double> next_door(const std::vector<double>& e) const;
   /// m = Σ b(r) P(r | target) / max P(r | target).
   double match(const std::vector<double>& belief) const;
+  /// The index of a room type in the knowledge base's room list; none for a type it does not list.
+  std::optional<std::size_t> room_index(const std::string& type) const;
 
  private:
   std::shared_ptr<const reasoning::KnowledgeBase> kb_;
@@ -73,11 +76,20 @@ struct RegionRoomBelief {
   double match = 0;            ///< m_R
 };
 
+/// The room type at a point ("" where no room is). Ground truth: only eval's `room_oracle` bound
+/// gives one (eval/room_oracle.hpp), to measure what knowing the rooms would be worth.
+using RoomTruth = std::function<std::string(const Vec2&)>;
+
 /// Room beliefs of every region that holds or borders a semantic point; other regions have the
 /// uniform belief (default_match()).
 class RoomBeliefs {
  public:
   explicit RoomBeliefs(const RoomModel& model);
+
+  /// From now on a region's belief is the mix of the true room types at a 5 x 5 grid of points
+  /// inside it (the knowledge base's types only; uniform when none is one), and update() ignores
+  /// the objects. For the bound only: a planner given this reads ground truth.
+  void use_truth(RoomTruth truth);
 
   /// Recomputes every belief from the cloud's points (their labels and positions).
   void update(const SemanticIndex& cloud, const mapping::SubregionGrid& regions);
@@ -92,9 +104,15 @@ class RoomBeliefs {
   }
 
  private:
+  /// use_truth(): the belief of region r from the truth, computed once (rooms do not move).
+  const RegionRoomBelief& true_belief(const mapping::RegionIndex& r) const;
+
   const RoomModel* model_;
   double default_match_ = 0;
   std::unordered_map<mapping::RegionIndex, RegionRoomBelief, mapping::RegionIndexHash> beliefs_;
+  RoomTruth truth_;
+  const mapping::SubregionGrid* regions_ = nullptr;  ///< use_truth(): the grid of the last update()
+  mutable std::unordered_map<mapping::RegionIndex, RegionRoomBelief, mapping::RegionIndexHash> true_beliefs_;
 };
 
 /// u_R: the share of `bounds`' grid cells that are unknown (cells outside the map are unknown).

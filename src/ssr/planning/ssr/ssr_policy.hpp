@@ -72,6 +72,9 @@ class SsrPolicy final : public Policy {
   const std::string& mode() const { return mode_; }
   /// Room beliefs of this episode (room_lookahead); null when off or the target has no room facts.
   const RoomBeliefs* room_beliefs() const { return room_beliefs_.get(); }
+  /// From the next reset() on, room beliefs come from `truth` instead of the objects seen
+  /// (RoomBeliefs::use_truth). Ground truth: for eval's `room_oracle` bound only.
+  void set_room_truth(RoomTruth truth) { room_truth_ = std::move(truth); }
 
  private:
   Command plan(const Observation& obs);
@@ -116,6 +119,7 @@ class SsrPolicy final : public Policy {
   std::shared_ptr<const reasoning::KnowledgeBase> knowledge_;  ///< room facts (room_lookahead)
   std::unique_ptr<RoomModel> room_model_;
   std::unique_ptr<RoomBeliefs> room_beliefs_;
+  RoomTruth room_truth_;  ///< set_room_truth(); empty for every planner
   int cycle_ = 0;
   Vec2 robot_;                          ///< position of the last observation
   ViewpointEvaluator evaluator_;
