@@ -26,6 +26,8 @@ void setup(CLI::App& root) {
     std::printf("%-*s  %s\n", static_cast<int>(width), "room_oracle",
                 "EVALUATION ONLY: a bound, ssr with the room look-ahead fed the true room types "
                 "(reads ground truth); not a deployable planner");
+    std::printf("%-*s  %s\n", static_cast<int>(width), "room_oracle_seen",
+                "EVALUATION ONLY: room_oracle told the true room type only where its own map has seen");
   });
 }
 

@@ -7,7 +7,9 @@
 
 namespace ssr::eval {
 
-std::string planner_behind(const std::string& name) { return name == kRoomOracle ? "ssr" : name; }
+bool is_room_oracle(const std::string& name) { return name == kRoomOracle || name == kRoomOracleSeen; }
+
+std::string planner_behind(const std::string& name) { return is_room_oracle(name) ? "ssr" : name; }
 
 YAML::Node room_oracle_config(YAML::Node ssr_config) {
   if (!ssr_config || !ssr_config.IsMap()) ssr_config = YAML::Node(YAML::NodeType::Map);
@@ -16,16 +18,27 @@ YAML::Node room_oracle_config(YAML::Node ssr_config) {
   return ssr_config;
 }
 
-std::unique_ptr<planning::Policy> make_room_oracle(const SceneTruth& truth, const planning::PolicyContext& context) {
-  auto policy = planning::ssr_planner::make_ssr_policy(context);
-  auto& ssr = dynamic_cast<planning::ssr_planner::SsrPolicy&>(*policy);
-  const sim::Scene& scene = truth.scene();
-  ssr.set_room_truth([&scene](const Vec2& p) -> std::string {
+planning::ssr_planner::RoomTruth scene_room_truth(const sim::Scene& scene,
+                                                   std::function<const mapping::OccupancyGrid&()> seen) {
+  return [&scene, seen = std::move(seen)](const Vec2& p) -> std::string {
+    if (seen) {
+      const mapping::OccupancyGrid& map = seen();
+      if (map.state(map.to_index(p)) == mapping::CellState::kUnknown) return "";
+    }
     for (const auto& room : scene.rooms) {
       if (sim::point_in_polygon(p, room.polygon)) return room.type;
     }
     return "";
-  });
+  };
+}
+
+std::unique_ptr<planning::Policy> make_room_oracle(const std::string& name, const SceneTruth& truth,
+                                                   const planning::PolicyContext& context) {
+  auto policy = planning::ssr_planner::make_ssr_policy(context);
+  auto& ssr = dynamic_cast<planning::ssr_planner::SsrPolicy&>(*policy);
+  std::function<const mapping::OccupancyGrid&()> seen;
+  if (name == kRoomOracleSeen) seen = [&ssr]() -> const mapping::OccupancyGrid& { return ssr.grid(); };
+  ssr.set_room_truth(scene_room_truth(truth.scene(), std::move(seen)));
   // Guarded like every registered planner (planning::make_policy).
   return std::make_unique<planning::ObservationGuard>(std::move(policy));
 }

@@ -4,24 +4,38 @@
 // viewpoints (room_lookahead, viewpoint_lookahead; docs/planner.md §12) whose room beliefs are the
 // scene's true room types instead of those inferred from the objects seen. It measures what the
 // look-ahead could gain if room inference were perfect. Like `oracle` it lives in eval because it
-// reads ground truth; reports label it a bound.
+// reads ground truth; reports label it a bound. `room_oracle_seen` separates what recognising
+// the rooms already observed is worth from knowing those not yet seen.
+#include <functional>
 #include <memory>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
 
 #include "ssr/eval/scene_truth.hpp"
+#include "ssr/mapping/occupancy_grid.hpp"
 #include "ssr/planning/policy.hpp"
+#include "ssr/planning/ssr/room_beliefs.hpp"
 
 namespace ssr::eval {
 
 inline constexpr const char* kRoomOracle = "room_oracle";
+/// The same, told the true room type only at points its own map has seen (free or occupied):
+/// perfect room recognition of observed space, nothing about space not yet seen.
+inline constexpr const char* kRoomOracleSeen = "room_oracle_seen";
 
-/// The planner a bound is built on ("ssr" for room_oracle); any other name as it is.
+bool is_room_oracle(const std::string& name);
+/// The planner a bound is built on ("ssr" for the room oracles); any other name as it is.
 std::string planner_behind(const std::string& name);
 /// `ssr`'s config with both look-ahead switches on (variant assignments apply after it).
 YAML::Node room_oracle_config(YAML::Node ssr_config);
 /// Throws ssr::Error when `context` makes an invalid ssr.
-std::unique_ptr<planning::Policy> make_room_oracle(const SceneTruth& truth, const planning::PolicyContext& context);
+/// The scene's room type at a point ("" outside every room); with `seen`, only where the map it
+/// returns has seen the point's cell (free or occupied), "" elsewhere.
+planning::ssr_planner::RoomTruth scene_room_truth(const sim::Scene& scene,
+                                                   std::function<const mapping::OccupancyGrid&()> seen = {});
+/// `name` is kRoomOracle or kRoomOracleSeen.
+std::unique_ptr<planning::Policy> make_room_oracle(const std::string& name, const SceneTruth& truth,
+                                                   const planning::PolicyContext& context);
 
 }  // namespace ssr::eval

@@ -60,7 +60,7 @@ Overrides Overrides::parse(const std::vector<std::string>& assignments) {
 }
 
 YAML::Node Overrides::planner_config(const std::string& planner) const {
-  if (planner == kRoomOracle) return room_oracle_config(planner_config(planner_behind(planner)));
+  if (is_room_oracle(planner)) return room_oracle_config(planner_config(planner_behind(planner)));
   YAML::Node config;
   try {
     config = embedded_config_yaml(planner + ".yaml");
@@ -145,7 +145,8 @@ EpisodeRun run_episode(const SceneTruth& truth, const Episode& episode, const Pl
     goal.category = r.parsed_category;
     planning::PolicyContext context{planner.config, planner.reasoner, policy_seed_for(episode.seed, options.policy_seed),
                                     sensor_description(options), {options.max_steps, options.max_steps * options.step_period_s}};
-    policy = planner.name == kRoomOracle ? make_room_oracle(truth, context) : planning::make_policy(planner.name, context);
+    policy = is_room_oracle(planner.name) ? make_room_oracle(planner.name, truth, context)
+                                          : planning::make_policy(planner.name, context);
   }
   // The episode names its goal in the scene's words, the parser in the knowledge base's.
   r.parse_ok = planner.name == "oracle" ||

@@ -59,6 +59,7 @@ std::string markdown_text(const std::string& name) {
 
 std::string planner_table_label(const std::string& planner) {
   if (planner == "oracle") return "oracle (upper bound)";
+  if (planner.rfind("room_oracle_seen", 0) == 0) return markdown_text(planner) + " (bound: true rooms where seen)";
   if (planner.rfind("room_oracle", 0) == 0) return markdown_text(planner) + " (bound: true rooms)";
   return markdown_text(planner);
 }

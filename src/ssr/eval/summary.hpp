@@ -57,7 +57,8 @@ std::vector<PlannerSummary> summarize(const std::vector<EpisodeResult>& results,
 /// and control characters (a newline would end a table row) are shown as \xNN.
 std::string markdown_text(const std::string& name);
 /// A planner's name in a results table: markdown_text, with the bounds that read ground truth
-/// marked ("oracle (upper bound)", "room_oracle... (bound: true rooms)").
+/// marked ("oracle (upper bound)", "room_oracle... (bound: true rooms)", "room_oracle_seen... (bound:
+/// true rooms where seen)").
 std::string planner_table_label(const std::string& planner);
 
 /// True when some step of some planner waited on an LLM (the tables then show "LLM wait ms (p95)").

@@ -22,6 +22,7 @@
 //  - a miss only counts against an occupied cell if the ray crosses that cell within
 //    clear_height_tolerance of the heights at which the cell was hit, so rays passing over or under
 //    a table do not erase the table, and not within contradiction_margin of the ray's return.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -202,15 +203,16 @@ class OccupancyGrid {
   std::vector<std::uint8_t> scan_flags_;   ///< per-cell flags for the current scan
   /// One ray of the clearing pass, in the parameter t of its segment from the sensor (0) to its
   /// end (1): it clears where t_begin <= t <= t_end, and may contradict where t <= t_margin.
+  /// 64 bytes, one cache line: a scan makes tens of thousands of them.
   struct ClearingRay {
     Vec2 end;
     double dz = 0, length_2d = 0;
     double t_begin = 0, t_end = 1, t_margin = 1;
-    double reach = 0;        ///< 2D metres along the line that it clears
-    double scale = 0;        ///< its bundle line's t over its own t (0 for a vertical ray)
     std::uint32_t cells = 0; ///< cells its own walk crosses, the first ones of its bundle's line
     bool is_hit = false;
+    double reach() const { return length_2d * std::min(1.0, t_end); }  ///< 2D metres along the line that it clears
   };
+  static_assert(sizeof(ClearingRay) == 64);
   void clear_bundle(const Vec3& origin, std::span<std::uint32_t> bundle);
   /// A cell of a bundle's line that was not settled when the walk crossed it.
   struct LineCell {
@@ -219,6 +221,7 @@ class OccupancyGrid {
     std::uint32_t place;     ///< 0 for the sensor's cell
   };
   std::vector<LineCell> line_cells_;  ///< reused per line
+  std::vector<double> bundle_scales_;  ///< reused per line: each ray's bundle-line t over its own t (0 vertical)
   struct RayEnd {
     Vec3 end;  ///< the point, or where the ray is cut at max_range
     bool truncated;

@@ -124,12 +124,15 @@ void OccupancyGrid::clear_bundle(const Vec3& origin, std::span<std::uint32_t> bu
   // The line walked is that of the ray that clears farthest; every other ray of the bundle
   // crosses a prefix of its cells, the first `cells` of them.
   std::iter_swap(bundle.begin(), std::max_element(bundle.begin(), bundle.end(), [&](std::uint32_t a, std::uint32_t b) {
-                   return rays[a].reach < rays[b].reach;
+                   return rays[a].reach() < rays[b].reach();
                  }));
   const ClearingRay& line = rays[bundle[0]];
-  for (const std::uint32_t k : bundle) {  // from the line's parameter to ray k's own
-    rays[k].scale = rays[k].length_2d > 0 ? line.length_2d / rays[k].length_2d : 0.0;
+  bundle_scales_.resize(bundle.size());
+  for (std::size_t k = 0; k < bundle.size(); ++k) {  // from the line's parameter to ray k's own
+    const ClearingRay& r = rays[bundle[k]];
+    bundle_scales_[k] = r.length_2d > 0 ? line.length_2d / r.length_2d : 0.0;
   }
+  const double* const scales = bundle_scales_.data();
   // Read through locals: the grid does not grow during the pass, and the compiler cannot keep
   // members in registers across the byte stores of touch_miss.
   const int min_x = min_.x, min_y = min_.y;
@@ -153,12 +156,12 @@ void OccupancyGrid::clear_bundle(const Vec3& origin, std::span<std::uint32_t> bu
     if (!w.advance()) break;
   }
   // Then each cell: the rays that reach it apply their own heights until it settles.
-  auto apply = [&](const ClearingRay& r, const LineCell& cell) {
+  auto apply = [&](const ClearingRay& r, double scale, const LineCell& cell) {
     if (cell.place >= r.cells) return;
     const bool last = cell.place + 1 == r.cells;
-    const double t_enter = cell.t_enter * r.scale;
+    const double t_enter = cell.t_enter * scale;
     if (t_enter > r.t_end || (r.is_hit && last)) return;  // a hit's own cell is not cleared
-    const double t_exit = last ? 1.0 : std::min(1.0, cell.t_exit * r.scale);
+    const double t_exit = last ? 1.0 : std::min(1.0, cell.t_exit * scale);
     const double s0 = std::max(t_enter, r.t_begin);
     const double s1 = std::min(t_exit, r.t_end);
     if (s0 > s1) return;
@@ -168,11 +171,12 @@ void OccupancyGrid::clear_bundle(const Vec3& origin, std::span<std::uint32_t> bu
   };
   if (bundle.size() == 1) {  // most rays of a sensor whose rays all point differently
     const ClearingRay r = line;  // a local copy stays in registers across touch_miss
-    for (std::size_t c = 0; c < n; ++c) apply(r, cells[c]);
+    const double scale = scales[0];
+    for (std::size_t c = 0; c < n; ++c) apply(r, scale, cells[c]);
     return;
   }
   for (std::size_t c = 0; c < n; ++c) {
-    for (std::size_t k = 0; k < bundle.size() && settled[cells[c].off] != id; ++k) apply(rays[bundle[k]], cells[c]);
+    for (std::size_t k = 0; k < bundle.size() && settled[cells[c].off] != id; ++k) apply(rays[bundle[k]], scales[k], cells[c]);
   }
 }
 
@@ -257,7 +261,6 @@ ScanUpdateStats OccupancyGrid::integrate(const Vec3& origin, std::span<const Vec
     }
     const CellIndex end_cell = to_index(ray.end);  // as SegmentWalk counts them
     ray.cells = static_cast<std::uint32_t>(std::abs(end_cell.x - origin_cell.x) + std::abs(end_cell.y - origin_cell.y) + 1);
-    ray.reach = ray.length_2d * std::min(1.0, ray.t_end);
     clearing_rays_.push_back(ray);
     ray_directions_.push_back(ray.length_2d > 0 ? (ray.end - origin.xy()) / ray.length_2d : Vec2{0, 0});
   }

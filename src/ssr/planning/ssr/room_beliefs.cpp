@@ -120,8 +120,9 @@ const RegionRoomBelief& RoomBeliefs::true_belief(const mapping::RegionIndex& r) 
 
 void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGrid& regions) {
   beliefs_.clear();
-  if (truth_) {
+  if (truth_) {  // the truth may depend on what the robot has seen: asked afresh each update
     regions_ = &regions;
+    true_beliefs_.clear();
     return;
   }
   // L_R of every region, in a deterministic order.

@@ -104,7 +104,7 @@ class RoomBeliefs {
   }
 
  private:
-  /// use_truth(): the belief of region r from the truth, computed once (rooms do not move).
+  /// use_truth(): the belief of region r from the truth, computed once per update().
   const RegionRoomBelief& true_belief(const mapping::RegionIndex& r) const;
 
   const RoomModel* model_;
