@@ -29,12 +29,11 @@ bool is_room_oracle(const std::string& name);
 std::string planner_behind(const std::string& name);
 /// `ssr`'s config with both look-ahead switches on (variant assignments apply after it).
 YAML::Node room_oracle_config(YAML::Node ssr_config);
-/// Throws ssr::Error when `context` makes an invalid ssr.
 /// The scene's room type at a point ("" outside every room); with `seen`, only where the map it
 /// returns has seen the point's cell (free or occupied), "" elsewhere.
 planning::ssr_planner::RoomTruth scene_room_truth(const sim::Scene& scene,
                                                    std::function<const mapping::OccupancyGrid&()> seen = {});
-/// `name` is kRoomOracle or kRoomOracleSeen.
+/// `name` is kRoomOracle or kRoomOracleSeen. Throws ssr::Error when `context` makes an invalid ssr.
 std::unique_ptr<planning::Policy> make_room_oracle(const std::string& name, const SceneTruth& truth,
                                                    const planning::PolicyContext& context);
 

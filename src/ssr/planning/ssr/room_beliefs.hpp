@@ -3,7 +3,8 @@
 // Room beliefs: what kind of room each sub-region is, from the objects seen in it, and what kind
 // of room the unexplored space next to it is likely to be; and from them the semantic value of
 // what is not yet seen (room_lookahead, docs/planner.md §12). Facts come from the knowledge base
-// only (P(room | object) and which room types open onto which), never from the simulator.
+// only (P(room | object) and which room types open onto which), never from the simulator; the one
+// exception, use_truth(), is for eval's room_oracle bound and no planner calls it.
 //
 //   evidence  e_R(r) ∝ Π_{l ∈ L_R} (P(r | l) + ε)   over the distinct labels L_R seen in region R
 //             (the target's own category, meaningless and unknown labels excluded; uniform when
