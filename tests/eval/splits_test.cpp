@@ -34,6 +34,7 @@ TEST(Splits, ValAndTestAreLargeEnoughToResolveSmallDifferences) {
   EXPECT_GE(find_split("test").houses, 400);
   EXPECT_GE(find_split("test").episodes(), 2000);
   EXPECT_EQ(find_split("val").tag(), "val/1");
+  EXPECT_GE(find_split("tune_large").houses, find_split("val").houses);  // tuning that can resolve val's effects
   try {
     find_split("validation");
     FAIL() << "an unknown split must be refused";
