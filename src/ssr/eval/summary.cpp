@@ -9,6 +9,7 @@
 
 #include "ssr/core/file_io.hpp"
 #include "ssr/core/text_limits.hpp"
+#include "ssr/eval/room_oracle.hpp"
 
 namespace ssr::eval {
 namespace {
@@ -59,8 +60,9 @@ std::string markdown_text(const std::string& name) {
 
 std::string planner_table_label(const std::string& planner) {
   if (planner == "oracle") return "oracle (upper bound)";
-  if (planner.rfind("room_oracle_seen", 0) == 0) return markdown_text(planner) + " (bound: true rooms where seen)";
-  if (planner.rfind("room_oracle", 0) == 0) return markdown_text(planner) + " (bound: true rooms)";
+  // A variant (room_oracle+key=value) is the same bound; the longer name is tested first.
+  if (planner.rfind(kRoomOracleSeen, 0) == 0) return markdown_text(planner) + " (bound: true rooms where seen)";
+  if (planner.rfind(kRoomOracle, 0) == 0) return markdown_text(planner) + " (bound: true rooms)";
   return markdown_text(planner);
 }
 
