@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Mapping hot paths that run every control cycle: scan integration, A*, distance field, frontiers.
+// Mapping hot paths that run every control cycle: scan integration, A*, distance field, frontiers,
+// room segmentation.
 // Run: build/<dir>/bench/mapping_bench
 #include <benchmark/benchmark.h>
 
@@ -10,6 +11,7 @@
 #include "ssr/mapping/distance_field.hpp"
 #include "ssr/mapping/occupancy_grid.hpp"
 #include "ssr/mapping/path_planner.hpp"
+#include "ssr/mapping/room_segmentation.hpp"
 #include "ssr/mapping/voxel_filter.hpp"
 
 namespace {
@@ -199,5 +201,19 @@ void BM_FrontierClusters(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(grid.frontier_clusters());
 }
 BENCHMARK(BM_FrontierClusters)->Unit(benchmark::kMicrosecond);
+
+// The rooms of a whole mapped 30 x 30 m house (36 rooms behind 1 m doorways), as room_segments
+// recomputes them every replan.
+void BM_RoomSegmentation(benchmark::State& state) {
+  const OccupancyGrid grid = house_30m();
+  ssr::mapping::RoomSegmentation rooms;
+  for (auto _ : state) {
+    rooms.compute(grid);
+    benchmark::DoNotOptimize(rooms.room_count());
+  }
+  state.counters["rooms"] = rooms.room_count();
+  state.counters["cells"] = static_cast<double>(grid.width()) * grid.height();
+}
+BENCHMARK(BM_RoomSegmentation)->Unit(benchmark::kMillisecond);
 
 }  // namespace

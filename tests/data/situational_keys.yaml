@@ -46,6 +46,12 @@ situational:
   - {section: ssr_paper, key: room_same_share, situation: "only with room_lookahead: true", test: RoomModel.SmoothingShareAndAdjacencyFloorAreItsOptions}
   - {section: ssr, key: room_adjacency_floor, situation: "only with room_lookahead: true", test: RoomModel.SmoothingShareAndAdjacencyFloorAreItsOptions}
   - {section: ssr_paper, key: room_adjacency_floor, situation: "only with room_lookahead: true", test: RoomModel.SmoothingShareAndAdjacencyFloorAreItsOptions}
+  - {section: ssr, key: room_segments, situation: "only with room_lookahead: true", test: RoomBeliefs.RoomSegmentsNameAWholeRoomAndMixTheRoomsARegionStraddles}
+  - {section: ssr_paper, key: room_segments, situation: "only with room_lookahead: true", test: RoomBeliefs.RoomSegmentsNameAWholeRoomAndMixTheRoomsARegionStraddles}
+  - {section: ssr, key: room_door_half_width, situation: "only with room_lookahead and room_segments: true", test: RoomSegmentation.AnOpeningWiderThanADoorIsOneRoom}
+  - {section: ssr_paper, key: room_door_half_width, situation: "only with room_lookahead and room_segments: true", test: RoomSegmentation.AnOpeningWiderThanADoorIsOneRoom}
+  - {section: ssr, key: room_min_core_area, situation: "only with room_lookahead and room_segments: true", test: RoomSegmentation.SmallCoresAreNoRoomAndUnknownCellsAreNoPassage}
+  - {section: ssr_paper, key: room_min_core_area, situation: "only with room_lookahead and room_segments: true", test: RoomSegmentation.SmallCoresAreNoRoomAndUnknownCellsAreNoPassage}
   - {section: ssr, key: semantic_trust_spread, situation: "only with room_lookahead: true", test: RoomBeliefs.RegionPlannerScoresTheLookaheadValueUnderTheTrustRule}
   - {section: ssr_paper, key: semantic_trust_spread, situation: "only with room_lookahead: true", test: RoomBeliefs.RegionPlannerScoresTheLookaheadValueUnderTheTrustRule}
   - {section: ssr, key: coverage_cells, situation: "a viewpoint the tour wants in a region the robot left covered (worthless); the references leave one or two such regions and want nothing more there", test: SsrPolicy.TheCoverageMemoryKeysDecideWhichRegionsBecomeWorthless}

@@ -148,6 +148,49 @@ TEST(RoomBeliefs, TrueRoomsGiveTheMixOfTypesAtAGridOfPointsAndIgnoreObjects) {
   EXPECT_FALSE(m.room_index("pantry"));
 }
 
+// room_segments: a 6.1 x 3 m room (cells x 0-60) and a 1.8 m one (x 62-79) behind a 0.8 m doorway
+// in the wall at x = 61. Region (0, 0) (x 0-39) lies in the first room, region (1, 0) (x 40-79)
+// straddles the wall: its 0.2 m lattice has 11 columns (x 40, 42, ..., 60) in the first room and 9
+// (62, ..., 78) in the second, 15 rows each.
+TEST(RoomBeliefs, RoomSegmentsNameAWholeRoomAndMixTheRoomsARegionStraddles) {
+  mapping::OccupancyGrid grid;
+  for (int y = -1; y <= 30; ++y)
+    for (int x = -1; x <= 80; ++x) {
+      const bool wall = x < 0 || y < 0 || x == 80 || y == 30 || (x == 61 && (y < 11 || y > 18));
+      grid.set_cell({x, y}, wall ? mapping::CellState::kOccupied : mapping::CellState::kFree);
+    }
+  RoomBeliefOptions o;
+  o.segment_rooms = true;
+  RoomModel m(tiny(), "sink");  // P(r | sink) = (0, .5, .5): m = b(bathroom) + b(kitchen)
+  RoomBeliefs beliefs(m);
+  const mapping::SubregionGrid regions(4.0, 8);
+  const double eb = 1.02 / 1.06, eo = 0.02 / 1.06;  // e({bed}) = (eb, eo, eo), e({stove}) = (eo, eo, eb)
+  // A bed in the first room, a stove seen on the outer wall of the second (x = 8.05 m: cell 80,
+  // occupied; the room within object_reach).
+  const SemanticIndex cloud({{{1.0, 1.5}, 0.5, "bed"}, {{8.05, 1.5}, 0.5, "stove"}});
+  RoomModel segmented(tiny(), "sink", o);
+  RoomBeliefs rooms(segmented);
+  rooms.update(cloud, regions, &grid);
+  EXPECT_NEAR(rooms.of({0, 0}).belief[kBed], eb, 1e-12);
+  EXPECT_NEAR(rooms.match_of({0, 0}), 2 * eo, 1e-12);
+  const auto straddling = rooms.of({1, 0});
+  EXPECT_NEAR(straddling.belief[kBed], (11 * eb + 9 * eo) / 20, 1e-12);
+  EXPECT_NEAR(straddling.belief[kKitchen], (11 * eo + 9 * eb) / 20, 1e-12);
+  EXPECT_NEAR(straddling.match, (20 * eo + 11 * eo + 9 * eb) / 20, 1e-12);
+  EXPECT_EQ(straddling.labels, 2);
+  // Without segments the same region multiplies the stove's evidence with the bed next door.
+  beliefs.update(cloud, regions, &grid);
+  EXPECT_GT(std::abs(beliefs.match_of({1, 0}) - straddling.match), 0.05);
+  // Without the stove the second room believes what lies next door to a bedroom, D(e({bed})).
+  RoomModel toilet(tiny(), "toilet", o);  // m = b(bathroom)
+  RoomBeliefs next(toilet);
+  next.update(SemanticIndex({{{1.0, 1.5}, 0.5, "bed"}}), regions, &grid);
+  const double to_bath = eb * 1.05 / 1.15 + eo * 0.05 / 1.15 + eo / 3;  // (e·Â)(bathroom)
+  EXPECT_NEAR(next.match_of({1, 0}), (11 * eo + 9 * (0.5 * eo + 0.5 * to_bath)) / 20, 1e-12);
+  EXPECT_NEAR(next.match_of({0, 0}), eo, 1e-12);
+  EXPECT_NEAR(next.match_of({5, 5}), 1.0 / 3, 1e-12);  // nothing known: uniform
+}
+
 TEST(RoomBeliefs, UnknownShareCountsTheRegionsUnknownCells) {
   mapping::OccupancyGrid grid;
   // Region [0, 4) x [0, 4) at 0.1 m: 1600 cells; 400 of them free.

@@ -118,7 +118,8 @@ const RegionRoomBelief& RoomBeliefs::true_belief(const mapping::RegionIndex& r) 
   return true_beliefs_.emplace(r, std::move(belief)).first->second;
 }
 
-void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGrid& regions) {
+void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGrid& regions,
+                         const mapping::OccupancyGrid* grid) {
   beliefs_.clear();
   if (truth_) {  // the truth may depend on what the robot has seen: asked afresh each update
     regions_ = &regions;
@@ -163,6 +164,72 @@ void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGri
     if (neighbours > 0)
       for (std::size_t r = 0; r < n; ++r) b.belief[r] *= prior[r];
     normalise(b.belief);
+    b.match = model_->match(b.belief);
+    beliefs_[{key.first, key.second}] = std::move(b);
+  }
+  if (grid && model_->options().segment_rooms) apply_rooms(cloud, regions, *grid);
+}
+
+void RoomBeliefs::apply_rooms(const SemanticIndex& cloud, const mapping::SubregionGrid& regions,
+                              const mapping::OccupancyGrid& grid) {
+  const RoomBeliefOptions& options = model_->options();
+  rooms_.compute(grid, options.segmentation);
+  const auto count = static_cast<std::size_t>(rooms_.room_count());
+  if (count == 0) return;
+  const int reach = static_cast<int>(std::lround(options.object_reach / grid.resolution()));
+  std::vector<std::vector<std::string>> labels(count);
+  for (const auto& p : cloud.points()) {
+    if (!model_->label_rooms(p.label)) continue;
+    const int k = rooms_.room_near(grid.to_index(p.position), reach);
+    if (k == mapping::RoomSegmentation::kNone) continue;
+    auto& mine = labels[static_cast<std::size_t>(k)];
+    if (std::find(mine.begin(), mine.end(), p.label) == mine.end()) mine.push_back(p.label);
+  }
+  // b_k: the room's own evidence, else the mean of its labelled neighbours' next door, else none.
+  const std::size_t n = model_->room_count();
+  std::vector<std::vector<double>> belief(count), next_door(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (labels[k].empty()) continue;
+    belief[k] = model_->evidence(labels[k]);
+    next_door[k] = model_->next_door(belief[k]);
+  }
+  std::vector<std::vector<double>> prior(count);
+  for (const auto& [a, b] : rooms_.adjacent()) {
+    for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+      const auto& d = next_door[static_cast<std::size_t>(from)];
+      if (d.empty() || !labels[static_cast<std::size_t>(to)].empty()) continue;
+      auto& p = prior[static_cast<std::size_t>(to)];
+      if (p.empty()) p.assign(n, 0.0);
+      for (std::size_t r = 0; r < n; ++r) p[r] += d[r];
+    }
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    if (belief[k].empty() && !prior[k].empty()) normalise(belief[k] = prior[k]);
+  }
+  // b_R: the mix over a lattice of every other cell, by region.
+  struct Mix {
+    std::vector<double> belief;
+    std::set<std::string> labels;
+  };
+  std::map<std::pair<int, int>, Mix> mixes;
+  const CellIndex lo = grid.min_index(), hi = grid.max_index();
+  for (int y = lo.y + (lo.y & 1); y <= hi.y; y += 2) {
+    for (int x = lo.x + (lo.x & 1); x <= hi.x; x += 2) {
+      const int k = rooms_.room_of({x, y});
+      if (k == mapping::RoomSegmentation::kNone || belief[static_cast<std::size_t>(k)].empty()) continue;
+      const auto region = regions.region_of(grid.to_world({x, y}));
+      Mix& mix = mixes[{region.x, region.y}];
+      if (mix.belief.empty()) mix.belief.assign(n, 0.0);
+      const auto& b = belief[static_cast<std::size_t>(k)];
+      for (std::size_t r = 0; r < n; ++r) mix.belief[r] += b[r];
+      mix.labels.insert(labels[static_cast<std::size_t>(k)].begin(), labels[static_cast<std::size_t>(k)].end());
+    }
+  }
+  for (auto& [key, mix] : mixes) {
+    RegionRoomBelief b;
+    normalise(mix.belief);
+    b.belief = std::move(mix.belief);
+    b.labels = static_cast<int>(mix.labels.size());
     b.match = model_->match(b.belief);
     beliefs_[{key.first, key.second}] = std::move(b);
   }

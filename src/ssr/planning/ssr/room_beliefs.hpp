@@ -17,6 +17,14 @@
 //   match     m_R = Σ_r b_R(r)·P(r | target) / max_r P(r | target)   in [0, 1]
 //   value     v_R = m_R · u_R, u_R the unknown share of R's cells: the target is worth looking for
 //             only where the robot has not looked yet.
+//
+// With segment_rooms the seen part of a region takes the beliefs of the rooms it lies in instead
+// (mapping/room_segmentation.hpp: the map's free space split at doorways): a room k's evidence e_k
+// is the product above over the labels seen in it; a room without labels next to rooms with
+// labels believes the mean of their D(e); b_R is the mix of those beliefs over a 0.2 m lattice of
+// R's cells, weighted by cell count. An object seen in one corner of a room so names all of it,
+// and a region that straddles a wall mixes its two rooms instead of multiplying their labels.
+// Regions with no lattice cell in such a room keep the belief above.
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -26,6 +34,7 @@
 #include <vector>
 
 #include "ssr/mapping/occupancy_grid.hpp"
+#include "ssr/mapping/room_segmentation.hpp"
 #include "ssr/mapping/subregion_grid.hpp"
 #include "ssr/planning/ssr/semantic_index.hpp"
 
@@ -39,6 +48,9 @@ struct RoomBeliefOptions {
   double label_smoothing = 0.02;   ///< ε: an object seen in a room it rarely stands in does not veto that room
   double same_room_share = 0.5;    ///< s: share of a neighbour's evidence that continues into the next region
   double adjacency_floor = 0.05;   ///< a0: weight of two room types the knowledge base does not list as adjacent
+  bool segment_rooms = false;      ///< seen space takes the beliefs of rooms split at doorways
+  mapping::RoomSegmentationOptions segmentation;
+  double object_reach = 0.5;       ///< an object on an occupied cell belongs to the room within this [m]
 };
 
 /// The knowledge base's room facts for one target.
@@ -61,6 +73,7 @@ class RoomModel {
   double match(const std::vector<double>& belief) const;
   /// The index of a room type in the knowledge base's room list; none for a type it does not list.
   std::optional<std::size_t> room_index(const std::string& type) const;
+  const RoomBeliefOptions& options() const { return options_; }
 
  private:
   std::shared_ptr<const reasoning::KnowledgeBase> kb_;
@@ -92,8 +105,10 @@ class RoomBeliefs {
   /// the objects. For the bound only: a planner given this reads ground truth.
   void use_truth(RoomTruth truth);
 
-  /// Recomputes every belief from the cloud's points (their labels and positions).
-  void update(const SemanticIndex& cloud, const mapping::SubregionGrid& regions);
+  /// Recomputes every belief from the cloud's points (their labels and positions) and, with
+  /// segment_rooms and a grid, the map's rooms.
+  void update(const SemanticIndex& cloud, const mapping::SubregionGrid& regions,
+              const mapping::OccupancyGrid* grid = nullptr);
   /// b_R, |L_R| and m_R of a region (the uniform belief for a region nothing is known about).
   RegionRoomBelief of(const mapping::RegionIndex& r) const;
   /// m_R alone (of() without copying the belief): called for every cell a viewpoint reveals.
@@ -107,10 +122,13 @@ class RoomBeliefs {
  private:
   /// use_truth(): the belief of region r from the truth, computed once per update().
   const RegionRoomBelief& true_belief(const mapping::RegionIndex& r) const;
+  /// segment_rooms: the beliefs of regions with seen cells in rooms that have one.
+  void apply_rooms(const SemanticIndex& cloud, const mapping::SubregionGrid& regions, const mapping::OccupancyGrid& grid);
 
   const RoomModel* model_;
   double default_match_ = 0;
   std::unordered_map<mapping::RegionIndex, RegionRoomBelief, mapping::RegionIndexHash> beliefs_;
+  mapping::RoomSegmentation rooms_;
   RoomTruth truth_;
   const mapping::SubregionGrid* regions_ = nullptr;  ///< use_truth(): the grid of the last update()
   mutable std::unordered_map<mapping::RegionIndex, RegionRoomBelief, mapping::RegionIndexHash> true_beliefs_;

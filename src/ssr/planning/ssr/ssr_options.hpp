@@ -100,6 +100,10 @@ struct SsrOptions {
   double room_label_smoothing = 0.02;   ///< ε of the room evidence product
   double room_same_share = 0.5;         ///< s: share of a region's evidence that continues next door
   double room_adjacency_floor = 0.05;   ///< a0: weight of room types the knowledge base does not list as adjacent
+  /// Seen space takes the beliefs of the map's rooms split at doorways (room_segmentation.hpp).
+  bool room_segments = false;
+  double room_door_half_width = 0.5;    ///< passages narrower than twice this separate rooms [m]
+  double room_min_core_area = 0.05;     ///< a room's core (cells farther than that from obstacles) is at least this [m²]
   /// Trust rule: when the listed regions' P(target | rooms) differ by less than this (max − min), the
   /// region semantic term is dropped for that replan and geometry decides; 0 = always trust.
   double semantic_trust_spread = 0.0;

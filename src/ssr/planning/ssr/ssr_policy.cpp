@@ -114,6 +114,9 @@ void SsrPolicy::reset(const Goal& goal) {
     rb.label_smoothing = options_.room_label_smoothing;
     rb.same_room_share = options_.room_same_share;
     rb.adjacency_floor = options_.room_adjacency_floor;
+    rb.segment_rooms = options_.room_segments;
+    rb.segmentation.door_half_width = options_.room_door_half_width;
+    rb.segmentation.min_core_area = options_.room_min_core_area;
     if (knowledge_->resolve(goal.category)) {  // else (a goal only an LLM knows) the region search as without
       room_model_ = std::make_unique<RoomModel>(knowledge_, goal.category, rb);
       room_beliefs_ = std::make_unique<RoomBeliefs>(*room_model_);
@@ -342,7 +345,7 @@ Command SsrPolicy::plan(const Observation& obs) {
     sweep_evaluator_.set_lambdas(w.lambda1, w.lambda2);
   }
   // Room beliefs of this replan, for the viewpoints (viewpoint_lookahead) and the regions (room_lookahead).
-  if (room_beliefs_) room_beliefs_->update(semantic_.index(), subregions_);
+  if (room_beliefs_) room_beliefs_->update(semantic_.index(), subregions_, grid_.get());
   const bool lookahead = room_beliefs_ && options_.viewpoint_lookahead;
   auto match = [this](const CellIndex& c) { return room_beliefs_->match_of(subregions_.region_of(grid_->to_world(c))); };
   for (const auto& p : sample_traversable(*grid_, horizon, options_.viewpoint_samples, rng_, &field_)) {
