@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ssr/core/error.hpp"
+#include "ssr/eval/bounds.hpp"
 #include "ssr/eval/plots.hpp"
 #include "ssr/sim/palette.hpp"
 
@@ -24,9 +25,6 @@ inline constexpr double kLegendGapPx = 18;
 inline constexpr int kYTicks = 5;
 inline constexpr double kBarFill = 0.8;       // fraction of a group's width taken by its bars
 inline constexpr double kErrorCapPx = 5;
-
-/// The oracle knows the goal: it is an upper bound, drawn apart from the baselines.
-inline bool is_oracle(const std::string& planner) { return planner == "oracle" || planner.rfind("oracle+", 0) == 0; }
 
 inline void set_rgb(cairo_t* cr, std::uint32_t rgb, double alpha = 1.0) {
   cairo_set_source_rgba(cr, ((rgb >> 16) & 0xff) / 255.0, ((rgb >> 8) & 0xff) / 255.0, (rgb & 0xff) / 255.0, alpha);
@@ -130,16 +128,16 @@ class Chart {
   }
 
   // One row of colour swatches with names, centred at y (between the subtitle and the panel);
-  // the oracle's swatch is hatched and named as the upper bound it is.
+  // a bound's swatch is hatched and named as the bound it is.
   void legend(double y, const std::vector<std::string>& names) {
     const double size = font_ * 0.9;
     std::vector<std::string> shown;
-    for (const auto& n : names) shown.push_back(is_oracle(n) ? n + " (upper bound)" : n);
+    for (const auto& n : names) shown.push_back(bound_label(n));
     double width = 0;
     for (const auto& n : shown) width += kSwatchPx + 6 + text_width(n, size) + kLegendGapPx;
     double x = (cairo_image_surface_get_width(surface_) - width) / 2;
     for (std::size_t k = 0; k < names.size(); ++k) {
-      if (is_oracle(names[k]))
+      if (is_bound(names[k]))
         hatched_rect(x, y - kSwatchPx / 2, x + kSwatchPx, y + kSwatchPx / 2, sim::kOracleColor);
       else
         rect(x, y - kSwatchPx / 2, x + kSwatchPx, y + kSwatchPx / 2, sim::planner_color(k));

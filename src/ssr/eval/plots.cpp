@@ -22,7 +22,7 @@ using namespace plot_detail;
 constexpr double kWilsonZ = 1.96;  // 95 % interval of a binomial proportion
 
 std::uint32_t color_of(std::size_t k, const std::string& name) {
-  return is_oracle(name) ? sim::kOracleColor : planner_color(k);
+  return is_bound(name) ? sim::kOracleColor : planner_color(k);
 }
 
 // Wilson score interval of s successes in n trials, as fractions.
@@ -67,13 +67,16 @@ void bar_panel(Chart& chart, const Chart::Panel& p, const std::vector<std::strin
     const double cx = p.x0 + group * (k + 0.5);
     const double half = group * kBarFill / 2;
     const auto& v = values[k];
-    if (is_oracle(names[k]))
+    if (is_bound(names[k]))
       chart.hatched_rect(cx - half, p.y_px(scale * v.estimate), cx + half, p.y1, sim::kOracleColor);
     else
       chart.rect(cx - half, p.y_px(scale * v.estimate), cx + half, p.y1, planner_color(k));
     if (v.n > 0) chart.error_bar(cx, p.y_px(scale * v.lo), p.y_px(scale * v.hi));
     // Inside the hatched bar, so it never runs into the title above a 100 % bar.
-    if (is_oracle(names[k])) chart.text(cx, p.y_px(scale * v.estimate) + 18, "upper bound", Chart::kCenter, 12, true, 0x333333);
+    if (is_bound(names[k])) {
+      const std::string kind = bound_kind(names[k]);  // "upper bound", or "bound" before the colon
+      chart.text(cx, p.y_px(scale * v.estimate) + 18, kind.substr(0, kind.find(':')), Chart::kCenter, 12, true, 0x333333);
+    }
     const double size = std::max(7.0, std::min(13.0, 13.0 * room / std::max(1.0, chart.text_width(names[k], 13))));
     chart.text(cx, p.y1 + (stagger && k % 2 == 1 ? 32 : 16), names[k], Chart::kCenter, size);
     chart.text(cx, p.y_px(scale * v.hi) - 12, fixed(scale * v.estimate, label_digits), Chart::kCenter, 12, true);
@@ -105,7 +108,7 @@ void row_panel(Chart& chart, const Chart::Panel& p, const std::vector<std::strin
   double widest = 0;
   std::vector<std::string> shown;
   for (const auto& n : names) {
-    shown.push_back(is_oracle(n) ? n + " (upper bound)" : n);
+    shown.push_back(bound_label(n));
     widest = std::max(widest, chart.text_width(shown.back(), kRowNameSize));
   }
   const double column = std::min(widest, 0.45 * (p.x1 - p.x0)) + 8;
@@ -128,7 +131,7 @@ void row_panel(Chart& chart, const Chart::Panel& p, const std::vector<std::strin
   for (std::size_t k = 0; k < names.size(); ++k) {
     const double cy = p.y0 + row * (k + 0.5), half = std::min(9.0, row * 0.35);
     const auto& v = values[k];
-    if (is_oracle(names[k])) chart.hatched_rect(x0, cy - half, x_px(scale * v.estimate), cy + half, sim::kOracleColor);
+    if (is_bound(names[k])) chart.hatched_rect(x0, cy - half, x_px(scale * v.estimate), cy + half, sim::kOracleColor);
     else chart.rect(x0, cy - half, x_px(scale * v.estimate), cy + half, planner_color(k));
     if (v.n > 0) {
       set_rgb(cr, 0x111111);
@@ -274,7 +277,7 @@ std::string render_success_vs_distance_png(const Report& report, const std::vect
   cairo_t* cr = chart.cr();
   for (std::size_t k = 0; k < names.size(); ++k) {
     const std::uint32_t rgb = color_of(k, names[k]);
-    const bool oracle = is_oracle(names[k]);
+    const bool bound = is_bound(names[k]);
     std::vector<std::pair<double, double>> points;
     for (std::size_t b = 0; b < bins.size(); ++b) {
       if (bins[b].episodes[k] == 0) continue;
@@ -283,7 +286,7 @@ std::string render_success_vs_distance_png(const Report& report, const std::vect
       points.emplace_back(x_of(b, k), p.y_px(100.0 * bins[b].successes[k] / bins[b].episodes[k]));
     }
     for (std::size_t i = 1; i < points.size(); ++i) {
-      if (oracle) {
+      if (bound) {
         chart.dashed_line(points[i - 1].first, points[i - 1].second, points[i].first, points[i].second, rgb, 2.0);
         continue;
       }
@@ -296,9 +299,9 @@ std::string render_success_vs_distance_png(const Report& report, const std::vect
     for (const auto& [x, y] : points) {
       cairo_new_path(cr);
       cairo_arc(cr, x, y, 5, 0, 2 * M_PI);
-      set_rgb(cr, oracle ? 0xffffff : rgb);
+      set_rgb(cr, bound ? 0xffffff : rgb);
       cairo_fill_preserve(cr);
-      set_rgb(cr, oracle ? rgb : 0xffffff);
+      set_rgb(cr, bound ? rgb : 0xffffff);
       cairo_set_line_width(cr, 1.5);
       cairo_stroke(cr);
     }
@@ -334,7 +337,7 @@ std::string render_per_category_sr_png(const Report& report, const PlotOptions& 
       n_lo = std::min(n_lo, it->second.episodes);
       n_hi = std::max(n_hi, it->second.episodes);
       const double top = p.y_px(100.0 * it->second.sr);
-      if (is_oracle(names[k]))
+      if (is_bound(names[k]))
         chart.hatched_rect(gx + bar * k, top, gx + bar * (k + 1) - 1, p.y1, sim::kOracleColor);
       else
         chart.rect(gx + bar * k, top, gx + bar * (k + 1) - 1, p.y1, planner_color(k));

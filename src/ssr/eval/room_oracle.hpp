@@ -12,17 +12,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "ssr/eval/bounds.hpp"  // kRoomOracle, kRoomOracleSeen
 #include "ssr/eval/scene_truth.hpp"
 #include "ssr/mapping/occupancy_grid.hpp"
 #include "ssr/planning/policy.hpp"
 #include "ssr/planning/ssr/room_beliefs.hpp"
 
 namespace ssr::eval {
-
-inline constexpr const char* kRoomOracle = "room_oracle";
-/// The same, told the true room type only at points its own map has seen (free or occupied):
-/// perfect room recognition of observed space, nothing about space not yet seen.
-inline constexpr const char* kRoomOracleSeen = "room_oracle_seen";
 
 bool is_room_oracle(const std::string& name);
 /// The planner a bound is built on ("ssr" for the room oracles); any other name as it is.

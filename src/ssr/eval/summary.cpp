@@ -9,7 +9,7 @@
 
 #include "ssr/core/file_io.hpp"
 #include "ssr/core/text_limits.hpp"
-#include "ssr/eval/room_oracle.hpp"
+#include "ssr/eval/bounds.hpp"
 
 namespace ssr::eval {
 namespace {
@@ -58,13 +58,7 @@ std::string markdown_text(const std::string& name) {
   return out;
 }
 
-std::string planner_table_label(const std::string& planner) {
-  if (planner == "oracle") return "oracle (upper bound)";
-  // A variant (room_oracle+key=value) is the same bound; the longer name is tested first.
-  if (planner.rfind(kRoomOracleSeen, 0) == 0) return markdown_text(planner) + " (bound: true rooms where seen)";
-  if (planner.rfind(kRoomOracle, 0) == 0) return markdown_text(planner) + " (bound: true rooms)";
-  return markdown_text(planner);
-}
+std::string planner_table_label(const std::string& planner) { return markdown_text(bound_label(planner)); }
 
 std::string failure_tables(const std::vector<PlannerSummary>& summaries) {
   std::vector<FailureClass> shown;
