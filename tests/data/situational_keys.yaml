@@ -51,6 +51,8 @@ situational:
   - {section: ssr, key: room_door_half_width, situation: "only with room_lookahead and room_segments: true", test: RoomSegmentation.AnOpeningWiderThanADoorIsOneRoom}
   - {section: ssr_paper, key: room_door_half_width, situation: "only with room_lookahead and room_segments: true", test: RoomSegmentation.AnOpeningWiderThanADoorIsOneRoom}
   - {section: ssr, key: room_min_core_area, situation: "only with room_lookahead and room_segments: true", test: RoomSegmentation.SmallCoresAreNoRoomAndUnknownCellsAreNoPassage}
+  - {section: ssr, key: room_min_confidence, situation: "only with room_lookahead: true", test: RoomBeliefs.ADetectionLessConfidentThanTheMinimumIsNoEvidence}
+  - {section: ssr_paper, key: room_min_confidence, situation: "only with room_lookahead: true", test: RoomBeliefs.ADetectionLessConfidentThanTheMinimumIsNoEvidence}
   - {section: ssr_paper, key: room_min_core_area, situation: "only with room_lookahead and room_segments: true", test: RoomSegmentation.SmallCoresAreNoRoomAndUnknownCellsAreNoPassage}
   - {section: ssr, key: semantic_trust_spread, situation: "only with room_lookahead: true", test: RoomBeliefs.RegionPlannerScoresTheLookaheadValueUnderTheTrustRule}
   - {section: ssr_paper, key: semantic_trust_spread, situation: "only with room_lookahead: true", test: RoomBeliefs.RegionPlannerScoresTheLookaheadValueUnderTheTrustRule}

@@ -121,6 +121,25 @@ TEST(RoomBeliefs, ARegionsBeliefAndItsNeighboursPrior) {
   EXPECT_NEAR(beliefs.default_match(), 1.0 / 3, 1e-12);
 }
 
+TEST(RoomBeliefs, ADetectionLessConfidentThanTheMinimumIsNoEvidence) {
+  RoomBeliefOptions o;
+  o.min_confidence = 0.5;
+  RoomModel m(tiny(), "sink", o);  // m = b(bathroom) + b(kitchen)
+  RoomBeliefs beliefs(m);
+  const mapping::SubregionGrid regions(4.0, 8);
+  // A bed seen at confidence 0.4 and a stove at 0.5 in region (0, 0): only the stove counts,
+  // e = (0.02, 0.02, 1.02) / 1.06.
+  beliefs.update(SemanticIndex({{{1, 1}, 0.1, "bed", 0.4}, {{2, 1}, 0.1, "stove", 0.5}}), regions);
+  EXPECT_EQ(beliefs.of({0, 0}).labels, 1);
+  EXPECT_NEAR(beliefs.match_of({0, 0}), 1.04 / 1.06, 1e-12);
+  // Without the minimum both count: (1.02·0.02, 0.02·0.02, 0.02·1.02), normalised.
+  RoomModel all(tiny(), "sink");
+  RoomBeliefs both(all);
+  both.update(SemanticIndex({{{1, 1}, 0.1, "bed", 0.4}, {{2, 1}, 0.1, "stove", 0.5}}), regions);
+  EXPECT_EQ(both.of({0, 0}).labels, 2);
+  EXPECT_NEAR(both.match_of({0, 0}), (0.0004 + 0.0204) / (0.0204 + 0.0004 + 0.0204), 1e-12);
+}
+
 // The room_oracle bound's beliefs: the mix of the true room types at a 5 x 5 grid of points.
 TEST(RoomBeliefs, TrueRoomsGiveTheMixOfTypesAtAGridOfPointsAndIgnoreObjects) {
   RoomModel m(tiny(), "sink");  // P(r | sink) = (0, .5, .5), max .5

@@ -129,7 +129,7 @@ void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGri
   // L_R of every region, in a deterministic order.
   std::map<std::pair<int, int>, std::vector<std::string>> labels;
   for (const auto& p : cloud.points()) {
-    if (!model_->label_rooms(p.label)) continue;
+    if (!model_->is_evidence(p)) continue;
     const auto r = regions.region_of(p.position);
     auto& mine = labels[{r.x, r.y}];
     if (std::find(mine.begin(), mine.end(), p.label) == mine.end()) mine.push_back(p.label);
@@ -179,7 +179,7 @@ void RoomBeliefs::apply_rooms(const SemanticIndex& cloud, const mapping::Subregi
   const int reach = static_cast<int>(std::lround(options.object_reach / grid.resolution()));
   std::vector<std::vector<std::string>> labels(count);
   for (const auto& p : cloud.points()) {
-    if (!model_->label_rooms(p.label)) continue;
+    if (!model_->is_evidence(p)) continue;
     const int k = rooms_.room_near(grid.to_index(p.position), reach);
     if (k == mapping::RoomSegmentation::kNone) continue;
     auto& mine = labels[static_cast<std::size_t>(k)];

@@ -7,8 +7,8 @@
 // exception, use_truth(), is for eval's room_oracle bound and no planner calls it.
 //
 //   evidence  e_R(r) ∝ Π_{l ∈ L_R} (P(r | l) + ε)   over the distinct labels L_R seen in region R
-//             (the target's own category, meaningless and unknown labels excluded; uniform when
-//             L_R is empty). A product over distinct labels: evidence accumulates, it is not a mean.
+//             (the target's own category, meaningless and unknown labels and detections below
+//             min_confidence excluded; uniform when L_R is empty). A product over distinct labels: evidence accumulates, it is not a mean.
 //   doorway   D(e)(r) = s·e(r) + (1 − s)·Σ_q e(q)·Â(q, r), Â = the adjacency facts plus a floor a0,
 //             rows normalised: a neighbouring region is the same room with share s, else a room the
 //             knowledge base says opens onto it.
@@ -51,6 +51,7 @@ struct RoomBeliefOptions {
   bool segment_rooms = false;      ///< seen space takes the beliefs of rooms split at doorways
   mapping::RoomSegmentationOptions segmentation;
   double object_reach = 0.5;       ///< an object on an occupied cell belongs to the room within this [m]
+  double min_confidence = 0.0;     ///< a point whose detection is less confident than this is no evidence
 };
 
 /// The knowledge base's room facts for one target.
@@ -71,6 +72,8 @@ class RoomModel {
   std::vector<double> next_door(const std::vector<double>& e) const;
   /// m = Σ b(r) P(r | target) / max P(r | target).
   double match(const std::vector<double>& belief) const;
+  /// Whether a point is room evidence: a label with room facts, detected at least min_confidence.
+  bool is_evidence(const SemanticPoint& p) const { return p.confidence >= options_.min_confidence && label_rooms(p.label); }
   /// The index of a room type in the knowledge base's room list; none for a type it does not list.
   std::optional<std::size_t> room_index(const std::string& type) const;
   const RoomBeliefOptions& options() const { return options_; }

@@ -14,7 +14,8 @@ namespace ssr::planning::ssr_planner {
 struct SemanticPoint {
   Vec2 position;
   double relevance = 0;  ///< I(p) = max(α·S_s, I_target)
-  std::string label;     ///< for pictures and reasons only
+  std::string label;     ///< its category: room evidence (room_beliefs.hpp), pictures, reasons
+  double confidence = 1; ///< S_s of the detection behind it
 };
 
 class SemanticIndex {

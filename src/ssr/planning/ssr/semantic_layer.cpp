@@ -65,7 +65,7 @@ void SemanticLayer::update(double time, const std::vector<Detection>& detections
   cloud_ = mapping::SemanticCloud(all, relevance_, options);
   std::vector<SemanticPoint> pts;
   pts.reserve(cloud_.size());
-  for (const auto& p : cloud_.points()) pts.push_back({p.position.xy(), p.strength, p.label});
+  for (const auto& p : cloud_.points()) pts.push_back({p.position.xy(), p.strength, p.label, p.confidence});
   index_ = SemanticIndex(std::move(pts));
   if (instance_radius_ > 0) instances_ = SemanticIndex::instances_of(index_, instance_radius_);
 }

@@ -125,6 +125,7 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.in_range("room_adjacency_floor", room_adjacency_floor, 1e-6, 1.0);
   c.in_range("room_door_half_width", room_door_half_width, 0.05, 5.0);
   c.in_range("room_min_core_area", room_min_core_area, 0.0, 100.0);
+  c.in_range("room_min_confidence", room_min_confidence, 0.0, 1.0);
   c.in_range("semantic_trust_spread", semantic_trust_spread, 0.0, 1.0);
   c.at_least("coverage_cells", coverage_cells, 1);
   if (c.ok && coverage_cells > 64) c.fail("coverage_cells must be <= 64, got " + std::to_string(coverage_cells));
@@ -214,6 +215,7 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
     r.get("room_segments", o.room_segments);
     r.get("room_door_half_width", o.room_door_half_width);
     r.get("room_min_core_area", o.room_min_core_area);
+    r.get("room_min_confidence", o.room_min_confidence);
     r.get("semantic_trust_spread", o.semantic_trust_spread);
     r.get("semantic_alpha", o.semantic_alpha);
     o.semantic_buffer = mapping::read_semantic_buffer_options(r.section("semantic_buffer"), false);

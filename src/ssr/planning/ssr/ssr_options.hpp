@@ -104,6 +104,7 @@ struct SsrOptions {
   bool room_segments = false;
   double room_door_half_width = 0.5;    ///< passages narrower than twice this separate rooms [m]
   double room_min_core_area = 0.05;     ///< a room's core (cells farther than that from obstacles) is at least this [m²]
+  double room_min_confidence = 0.0;     ///< detections less confident than this are no room evidence
   /// Trust rule: when the listed regions' P(target | rooms) differ by less than this (max − min), the
   /// region semantic term is dropped for that replan and geometry decides; 0 = always trust.
   double semantic_trust_spread = 0.0;
