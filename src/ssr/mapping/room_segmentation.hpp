@@ -10,8 +10,8 @@
 //
 // Unknown cells are not walls (a room whose far wall is unseen keeps its core up to the frontier),
 // and a passage only connects through cells seen free. Recomputed from scratch by compute(), in
-// O(cells · door_half_width): the core test is exact (Euclidean between cell centres) from each
-// column's vertical distance to its nearest occupied cell, over a window of columns.
+// O(cells): the core test is exact (Euclidean between cell centres), from each column's vertical
+// distance to its nearest occupied cell, which blocks an interval of the row's cells.
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -24,9 +24,10 @@ namespace ssr::mapping {
 
 struct RoomSegmentationOptions {
   double door_half_width = 0.5;  ///< passages narrower than twice this separate rooms [m]
-  /// A core smaller than this is no room [m²]: 0.05 m², because the cores of small rooms (a
-  /// bathroom, a closet) are small once furniture narrows them, and a room without a core is
-  /// merged into its neighbour.
+  /// A core smaller than this is no room [m²]. Small: the cores of small rooms (a bathroom, a
+  /// closet) are small once furniture narrows them, and a room without a core merges into its
+  /// neighbour (at 1 m² the share of floor in a segment of its own room fell from 87 % to 69 % on
+  /// generated houses, docs/planner.md §12.6).
   double min_core_area = 0.05;
   bool is_valid(std::string* error) const;
 };

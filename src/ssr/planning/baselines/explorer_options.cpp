@@ -18,12 +18,12 @@ bool ExplorerOptions::is_valid(std::string* error) const {
   return true;
 }
 
-ExplorerOptions read_explorer_keys(ConfigReader& reader, bool frontiers) {
+ExplorerOptions read_explorer_keys(ConfigReader& reader, FrontierKeys frontier_keys) {
   ExplorerOptions o;
   o.stop = read_stop_options(reader);
   o.occupancy = mapping::read_occupancy_options(reader.section("occupancy"));
   reader.get("search_distance", o.search_distance);
-  if (frontiers) {
+  if (frontier_keys == FrontierKeys::kRead) {
     reader.get("min_frontier_size", o.min_frontier_size);
     reader.get("blacklist_radius", o.blacklist_radius);
   }
@@ -32,9 +32,9 @@ ExplorerOptions read_explorer_keys(ConfigReader& reader, bool frontiers) {
   return o;
 }
 
-ExplorerOptions read_explorer_options(const YAML::Node& config, const std::string& source, bool frontiers) {
+ExplorerOptions read_explorer_options(const YAML::Node& config, const std::string& source, FrontierKeys frontier_keys) {
   ConfigReader reader(config, source);
-  auto o = read_explorer_keys(reader, frontiers);
+  auto o = read_explorer_keys(reader, frontier_keys);
   reader.finish();
   return o;
 }

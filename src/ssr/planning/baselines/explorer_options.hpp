@@ -24,11 +24,15 @@ struct ExplorerOptions {
   bool is_valid(std::string* error) const;
 };
 
+/// Whether an explorer reads the frontier keys. kNotRead (`random`, which has neither
+/// frontiers nor a blacklist): min_frontier_size and blacklist_radius are not read, so setting them
+/// is an unknown key, not a silent no-op.
+enum class FrontierKeys { kRead, kNotRead };
+
 /// Reads the keys above (flat, plus section `occupancy`) without finish(); throws ssr::Error.
-/// `frontiers` false (`random`, which has neither frontiers nor a blacklist): min_frontier_size and
-/// blacklist_radius are not read, so setting them is an unknown key, not a silent no-op.
-ExplorerOptions read_explorer_keys(ConfigReader& reader, bool frontiers = true);
+ExplorerOptions read_explorer_keys(ConfigReader& reader, FrontierKeys frontier_keys = FrontierKeys::kRead);
 /// read_explorer_keys() and finish().
-ExplorerOptions read_explorer_options(const YAML::Node& config, const std::string& source, bool frontiers = true);
+ExplorerOptions read_explorer_options(const YAML::Node& config, const std::string& source,
+                                      FrontierKeys frontier_keys = FrontierKeys::kRead);
 
 }  // namespace ssr::planning

@@ -32,7 +32,7 @@ RandomWalkOptions read_random_walk_options(const YAML::Node& config, const std::
     o.max_leg_cycles = explorer["max_leg_cycles"].as<int>();
     explorer.remove("max_leg_cycles");
   }
-  o.explorer = read_explorer_options(explorer, source, false);
+  o.explorer = read_explorer_options(explorer, source, FrontierKeys::kNotRead);
   std::string error;
   if (!o.is_valid(&error)) throw Error(source + ": " + error);
   return o;

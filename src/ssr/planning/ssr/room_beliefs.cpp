@@ -204,7 +204,9 @@ void RoomBeliefs::apply_rooms(const SemanticIndex& cloud, const mapping::Subregi
     }
   }
   for (std::size_t k = 0; k < count; ++k) {
-    if (belief[k].empty() && !prior[k].empty()) normalise(belief[k] = prior[k]);
+    if (!belief[k].empty() || prior[k].empty()) continue;
+    belief[k] = prior[k];
+    normalise(belief[k]);
   }
   // b_R: the mix over a lattice of every other cell, by region.
   struct Mix {

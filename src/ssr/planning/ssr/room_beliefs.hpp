@@ -8,7 +8,8 @@
 //
 //   evidence  e_R(r) ∝ Π_{l ∈ L_R} (P(r | l) + ε)   over the distinct labels L_R seen in region R
 //             (the target's own category, meaningless and unknown labels and detections below
-//             min_confidence excluded; uniform when L_R is empty). A product over distinct labels: evidence accumulates, it is not a mean.
+//             min_confidence excluded; uniform when L_R is empty). A product over distinct
+//             labels: evidence accumulates, it is not a mean.
 //   doorway   D(e)(r) = s·e(r) + (1 − s)·Σ_q e(q)·Â(q, r), Â = the adjacency facts plus a floor a0,
 //             rows normalised: a neighbouring region is the same room with share s, else a room the
 //             knowledge base says opens onto it.
