@@ -26,6 +26,11 @@ inline constexpr int kYTicks = 5;
 inline constexpr double kBarFill = 0.8;       // fraction of a group's width taken by its bars
 inline constexpr double kErrorCapPx = 5;
 
+/// A planner's colour: the k-th of the palette, or the oracle's grey for a bound.
+inline std::uint32_t planner_rgb(std::size_t k, const std::string& planner) {
+  return is_bound(planner) ? sim::kOracleColor : sim::planner_color(k);
+}
+
 inline void set_rgb(cairo_t* cr, std::uint32_t rgb, double alpha = 1.0) {
   cairo_set_source_rgba(cr, ((rgb >> 16) & 0xff) / 255.0, ((rgb >> 8) & 0xff) / 255.0, (rgb & 0xff) / 255.0, alpha);
 }
@@ -115,6 +120,15 @@ class Chart {
     cairo_fill(cr_);
   }
 
+  /// The k-th planner's bar or swatch: filled in its colour, or hatched for a bound.
+  void planner_rect(double x0, double y0, double x1, double y1, std::size_t k, const std::string& planner) {
+    const std::uint32_t rgb = planner_rgb(k, planner);
+    if (is_bound(planner))
+      hatched_rect(x0, y0, x1, y1, rgb);
+    else
+      rect(x0, y0, x1, y1, rgb);
+  }
+
   void error_bar(double x, double y_lo, double y_hi, std::uint32_t rgb = 0x111111) {
     set_rgb(cr_, rgb);
     cairo_set_line_width(cr_, 1.6);
@@ -137,10 +151,7 @@ class Chart {
     for (const auto& n : shown) width += kSwatchPx + 6 + text_width(n, size) + kLegendGapPx;
     double x = (cairo_image_surface_get_width(surface_) - width) / 2;
     for (std::size_t k = 0; k < names.size(); ++k) {
-      if (is_bound(names[k]))
-        hatched_rect(x, y - kSwatchPx / 2, x + kSwatchPx, y + kSwatchPx / 2, sim::kOracleColor);
-      else
-        rect(x, y - kSwatchPx / 2, x + kSwatchPx, y + kSwatchPx / 2, sim::planner_color(k));
+      planner_rect(x, y - kSwatchPx / 2, x + kSwatchPx, y + kSwatchPx / 2, k, names[k]);
       text(x + kSwatchPx + 6, y, shown[k], kLeft, size);
       x += kSwatchPx + 6 + text_width(shown[k], size) + kLegendGapPx;
     }

@@ -21,10 +21,6 @@ using namespace plot_detail;
 
 constexpr double kWilsonZ = 1.96;  // 95 % interval of a binomial proportion
 
-std::uint32_t color_of(std::size_t k, const std::string& name) {
-  return is_bound(name) ? sim::kOracleColor : planner_color(k);
-}
-
 // Wilson score interval of s successes in n trials, as fractions.
 std::pair<double, double> wilson(int s, int n) {
   if (n <= 0) return {0, 0};
@@ -67,10 +63,7 @@ void bar_panel(Chart& chart, const Chart::Panel& p, const std::vector<std::strin
     const double cx = p.x0 + group * (k + 0.5);
     const double half = group * kBarFill / 2;
     const auto& v = values[k];
-    if (is_bound(names[k]))
-      chart.hatched_rect(cx - half, p.y_px(scale * v.estimate), cx + half, p.y1, sim::kOracleColor);
-    else
-      chart.rect(cx - half, p.y_px(scale * v.estimate), cx + half, p.y1, planner_color(k));
+    chart.planner_rect(cx - half, p.y_px(scale * v.estimate), cx + half, p.y1, k, names[k]);
     if (v.n > 0) chart.error_bar(cx, p.y_px(scale * v.lo), p.y_px(scale * v.hi));
     // Inside the hatched bar, so it never runs into the title above a 100 % bar.
     if (is_bound(names[k])) {
@@ -131,8 +124,7 @@ void row_panel(Chart& chart, const Chart::Panel& p, const std::vector<std::strin
   for (std::size_t k = 0; k < names.size(); ++k) {
     const double cy = p.y0 + row * (k + 0.5), half = std::min(9.0, row * 0.35);
     const auto& v = values[k];
-    if (is_bound(names[k])) chart.hatched_rect(x0, cy - half, x_px(scale * v.estimate), cy + half, sim::kOracleColor);
-    else chart.rect(x0, cy - half, x_px(scale * v.estimate), cy + half, planner_color(k));
+    chart.planner_rect(x0, cy - half, x_px(scale * v.estimate), cy + half, k, names[k]);
     if (v.n > 0) {
       set_rgb(cr, 0x111111);
       cairo_set_line_width(cr, 1.6);
@@ -276,7 +268,7 @@ std::string render_success_vs_distance_png(const Report& report, const std::vect
   };
   cairo_t* cr = chart.cr();
   for (std::size_t k = 0; k < names.size(); ++k) {
-    const std::uint32_t rgb = color_of(k, names[k]);
+    const std::uint32_t rgb = planner_rgb(k, names[k]);
     const bool bound = is_bound(names[k]);
     std::vector<std::pair<double, double>> points;
     for (std::size_t b = 0; b < bins.size(); ++b) {
@@ -337,10 +329,7 @@ std::string render_per_category_sr_png(const Report& report, const PlotOptions& 
       n_lo = std::min(n_lo, it->second.episodes);
       n_hi = std::max(n_hi, it->second.episodes);
       const double top = p.y_px(100.0 * it->second.sr);
-      if (is_bound(names[k]))
-        chart.hatched_rect(gx + bar * k, top, gx + bar * (k + 1) - 1, p.y1, sim::kOracleColor);
-      else
-        chart.rect(gx + bar * k, top, gx + bar * (k + 1) - 1, p.y1, planner_color(k));
+      chart.planner_rect(gx + bar * k, top, gx + bar * (k + 1) - 1, p.y1, k, names[k]);
       chart.text(gx + bar * (k + 0.5), top - 8, fixed(100.0 * it->second.sr, 0), Chart::kCenter, value_font, true);
     }
     chart.text(p.x0 + group * (c + 0.5), p.y1 + 16, categories[c], Chart::kCenter, 13);

@@ -90,7 +90,7 @@ RenderedPlot render_paired_difference(const Report& report, const PlotOptions& o
   for (const auto& p : report.paired) {
     std::size_t k = 0;
     while (k < report.summaries.size() && report.summaries[k].planner != p.planner) ++k;
-    const std::uint32_t rgb = is_bound(p.planner) ? sim::kOracleColor : planner_color(k);
+    const std::uint32_t rgb = planner_rgb(k, p.planner);
     sr.push_back({p.planner, rgb, p.sr_diff, p.pairs});
     spl.push_back({p.planner, rgb, p.spl_diff, p.pairs});
   }

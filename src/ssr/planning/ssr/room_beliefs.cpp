@@ -12,6 +12,11 @@
 namespace ssr::planning::ssr_planner {
 namespace {
 
+/// Appends `label` unless `labels` holds it: distinct labels in the order first seen.
+void add_distinct(std::vector<std::string>& labels, const std::string& label) {
+  if (std::find(labels.begin(), labels.end(), label) == labels.end()) labels.push_back(label);
+}
+
 void normalise(std::vector<double>& p) {
   double sum = 0;
   for (double v : p) sum += v;
@@ -132,7 +137,7 @@ void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGri
     if (!model_->is_evidence(p)) continue;
     const auto r = regions.region_of(p.position);
     auto& mine = labels[{r.x, r.y}];
-    if (std::find(mine.begin(), mine.end(), p.label) == mine.end()) mine.push_back(p.label);
+    add_distinct(mine, p.label);
   }
   std::map<std::pair<int, int>, std::vector<double>> evidence, next_door;
   for (const auto& [key, l] : labels) {
@@ -183,7 +188,7 @@ void RoomBeliefs::apply_rooms(const SemanticIndex& cloud, const mapping::Subregi
     const int k = rooms_.room_near(grid.to_index(p.position), reach);
     if (k == mapping::RoomSegmentation::kNone) continue;
     auto& mine = labels[static_cast<std::size_t>(k)];
-    if (std::find(mine.begin(), mine.end(), p.label) == mine.end()) mine.push_back(p.label);
+    add_distinct(mine, p.label);
   }
   // b_k: the room's own evidence, else the mean of its labelled neighbours' next door, else none.
   const std::size_t n = model_->room_count();
