@@ -6,6 +6,7 @@
 #include "cli_parse.hpp"
 #include "command.hpp"
 #include "ssr/eval/commands.hpp"
+#include "ssr/eval/splits.hpp"
 
 namespace cmd_episodes {
 
@@ -55,7 +56,7 @@ void setup(CLI::App& root) {
       ->capture_default_str();
   auto* split = cmd->add_option(
       "--split", args->split,
-      "a named split (cal, tune, val, test, tune_large; docs/benchmark.md): its houses are generated into --scenes DIR and "
+      "a named split (" + ssr::eval::split_names() + "; docs/benchmark.md): its houses are generated into --scenes DIR and "
       "its recipe fixes the house seeds, size, --per-scene and --seed; every episode is tagged NAME/VERSION");
   for (auto* fixed_by_split : {from, per_scene, seed, generate, size}) split->excludes(fixed_by_split);
   cmd->add_option("--preset", args->preset,

@@ -102,7 +102,7 @@ void setup(CLI::App& root) {
   auto* episodes =
       cmd->add_option("--episodes", args->episodes, "episodes file (JSONL) or Habitat split file, as for eval");
   cmd->add_option("--split", args->split,
-                  "a named split (cal, tune, val, test, tune_large; docs/benchmark.md) instead: its houses and episodes are "
+                  "a named split (" + ssr::eval::split_names() + "; docs/benchmark.md) instead: its houses and episodes are "
                   "generated into OUT/split for --preset, as `ssrzson episodes --split` writes them")
       ->excludes(episodes);
   cmd->add_option("--planners", args->planners, "comma-separated planners or variants, as for eval");

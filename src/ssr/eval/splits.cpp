@@ -20,13 +20,17 @@ const std::vector<SplitSpec>& named_splits() {
   return splits;
 }
 
-const SplitSpec& find_split(const std::string& name) {
+std::string split_names() {
   std::string names;
+  for (const auto& s : named_splits()) names += (names.empty() ? "" : ", ") + s.name;
+  return names;
+}
+
+const SplitSpec& find_split(const std::string& name) {
   for (const auto& s : named_splits()) {
     if (s.name == name) return s;
-    names += (names.empty() ? "" : ", ") + s.name;
   }
-  throw Error("--split " + name + ": unknown split (" + names + ")");
+  throw Error("--split " + name + ": unknown split (" + split_names() + ")");
 }
 
 }  // namespace ssr::eval

@@ -11,7 +11,7 @@
 namespace ssr::eval {
 
 struct SplitSpec {
-  std::string name;             ///< cal, tune, val, test
+  std::string name;             ///< cal, tune, val, test, tune_large
   int version = 1;              ///< raised whenever the recipe below changes
   std::uint64_t first_house = 0;  ///< house seeds first_house .. first_house + houses - 1
   int houses = 0;
@@ -26,7 +26,9 @@ struct SplitSpec {
 
 /// Every named split, in the order docs/benchmark.md lists them.
 const std::vector<SplitSpec>& named_splits();
-/// The split called `name`. Throws ssr::Error "--split NAME: unknown split (cal, tune, val, test)".
+/// Their names, comma-separated ("cal, tune, val, test, tune_large"), for help texts and errors.
+std::string split_names();
+/// The split called `name`. Throws ssr::Error "--split NAME: unknown split (<split_names()>)".
 const SplitSpec& find_split(const std::string& name);
 
 }  // namespace ssr::eval
