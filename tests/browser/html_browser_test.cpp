@@ -15,6 +15,7 @@
 #include "ssr/core/file_io.hpp"
 #include "ssr/eval/png_image.hpp"
 #include "ssr/sim/palette.hpp"
+#include "support/test_support.hpp"
 
 namespace ssr::eval {
 namespace {
@@ -158,9 +159,7 @@ TEST(HtmlBrowser, ReplayRendersAndSliderMovesTheRobot) {
 
 TEST(HtmlBrowser, HostileNamesShowAsTextAndRunNothing) {
   if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " not found (scripts/install-deps.sh --dev)";
-  const fs::path work = fs::temp_directory_path() / std::string("ssr_browser_hostile_").append(std::to_string(::getpid()));
-  fs::remove_all(work);
-  fs::create_directories(work);
+  const fs::path work = test_support::scratch_dir("browser_hostile");
   auto f = testing::make_replay_fixture(20);
   // Each payload marks <body> if it runs; the scene name once ran its onerror in Chromium.
   sim::Scene scene = f.truth->scene();

@@ -2,7 +2,6 @@
 #pragma once
 // Runs the built `ssrzson` through the shell and captures its exit code and output.
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -10,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "support/test_support.hpp"
 
 namespace ssr::testing {
 
@@ -42,8 +43,8 @@ struct SplitCliRun {
 
 /// Like run_cli, with stdout and stderr kept apart (stderr goes through a file).
 inline SplitCliRun run_cli_split(const std::string& args) {
-  const auto err_file = std::filesystem::temp_directory_path() /
-                        ("ssr_cli_stderr_" + std::to_string(::getpid()) + ".txt");
+  static const auto dir = test_support::scratch_dir("cli_stderr");
+  const auto err_file = dir / "stderr.txt";
   const CliRun run = run_shell(std::string(SSR_CLI_PATH).append(" ").append(args).append(" 2>").append(
       err_file.string()));
   std::ostringstream err;

@@ -3,13 +3,13 @@
 // crash, exit 3 or CLI11's 104-114), and no output path or special file is damaged.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
 #include "cli/cli_runner.hpp"
 #include "ssr/core/file_io.hpp"
+#include "support/test_support.hpp"
 
 namespace {
 
@@ -18,14 +18,6 @@ using ssr::testing::CliRun;
 using ssr::testing::run_cli;
 
 const std::string kScene = std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/two_rooms.json";
-
-fs::path scratch(const std::string& name) {
-  const auto dir =
-      fs::temp_directory_path() / ("ssr_error_contract_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 void expect_exit2(const std::string& args, const std::string& expected_text) {
   const CliRun run = run_cli(args);
@@ -84,7 +76,7 @@ TEST(ErrorContract, InvalidUtf8IsRefusedAtTheBoundary) {
 }
 
 TEST(ErrorContract, OutputPathsThatCannotBeWritten) {
-  const auto dir = scratch("out");
+  const auto dir = ssr::test_support::scratch_dir("error_contract_out");
   ssr::write_file_atomic(dir / "file", "keep");
   expect_exit2(kRun + "--out " + (dir / "file").string(), "exists and is not a directory");
   EXPECT_EQ(ssr::read_file(dir / "file"), "keep");
@@ -98,7 +90,7 @@ TEST(ErrorContract, OutputPathsThatCannotBeWritten) {
 }
 
 TEST(ErrorContract, HostileEpisodeFilesAreRefused) {
-  const auto dir = scratch("episodes");
+  const auto dir = ssr::test_support::scratch_dir("error_contract_episodes");
   const std::string good =
       R"({"id":"e1","scene":")" + kScene +
       R"(","start":{"x":1.5,"y":1.5,"yaw":0},"goal_category":"chair","instruction":"find a chair",)"
@@ -123,7 +115,7 @@ TEST(ErrorContract, HostileEpisodeFilesAreRefused) {
 }
 
 TEST(ErrorContract, ReasoningCacheRefusesAFileOfAnotherFormat) {
-  const auto dir = scratch("cache");
+  const auto dir = ssr::test_support::scratch_dir("error_contract_cache");
   ssr::write_file_atomic(dir / "scene.json", ssr::read_file(kScene));
   expect_exit2(kRun + "--max-steps 3 --reasoning-cache " + (dir / "scene.json").string(),
                "not a reasoning cache");

@@ -2,13 +2,13 @@
 // Real-scan files through the CLI (docs/real-scans.md): an exported HM3D scene and ObjectNav
 // dataset runs, and each malformed file gives "error: <that file>: ..." and exit 2.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
 #include "cli/cli_runner.hpp"
 #include "ssr/core/file_io.hpp"
+#include "support/test_support.hpp"
 
 namespace {
 
@@ -22,11 +22,8 @@ const std::string kTwoRooms = std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/
 class HabitatCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ssr_habitat_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
+    dir_ = ssr::test_support::absent_scratch_path(
+        "habitat_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     const CliRun run =
         run_cli("scene export " + kTwoRooms + " --format hm3d --episodes 2 --out " + dir_.string());
     ASSERT_EQ(run.exit_code, 0) << run.output;

@@ -3,7 +3,6 @@
 // cannot be written keeps its result, and a folder holding a link to a file elsewhere is refused
 // by eval, report and merge without that file changing.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -11,6 +10,7 @@
 
 #include "cli/cli_runner.hpp"
 #include "ssr/core/file_io.hpp"
+#include "support/test_support.hpp"
 
 namespace hostile_results_cli {
 
@@ -19,13 +19,6 @@ using ssr::testing::CliRun;
 using ssr::testing::run_cli;
 
 const std::string kScene = std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/two_rooms.json";
-
-fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("ssr_hostile_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::size_t lines_of(const fs::path& file) {
   const std::string text = ssr::read_file(file);
@@ -47,7 +40,7 @@ fs::path episodes_with_a_missing_scene(const fs::path& dir) {
 
 TEST(HostileResultsCli, AMissingSceneFailsOnlyItsOwnEpisodes) {
   // One missing scene aborted the whole eval before any episode ran.
-  const auto dir = scratch("missing_scene");
+  const auto dir = ssr::test_support::scratch_dir("hostile_cli_missing_scene");
   const auto episodes = episodes_with_a_missing_scene(dir);
   const CliRun run = run_cli("eval --planners random --max-steps 20 --jobs 1 --episodes " + episodes.string() +
                              " --out " + (dir / "out").string());
@@ -59,7 +52,7 @@ TEST(HostileResultsCli, AMissingSceneFailsOnlyItsOwnEpisodes) {
 }
 
 TEST(HostileResultsCli, AReplayThatCannotBeWrittenKeepsItsResult) {
-  const auto dir = scratch("replay_fail");
+  const auto dir = ssr::test_support::scratch_dir("hostile_cli_replay_fail");
   ASSERT_EQ(run_cli("episodes --scenes " + kScene + " --per-scene 2 --out " + (dir / "e.jsonl").string()).exit_code, 0);
   ssr::write_file_atomic(dir / "not_a_folder", "x");  // --html names a file: no replay can be written
   const CliRun run = run_cli("eval --planners random --max-steps 20 --jobs 1 --episodes " + (dir / "e.jsonl").string() +
@@ -71,7 +64,7 @@ TEST(HostileResultsCli, AReplayThatCannotBeWrittenKeepsItsResult) {
 }
 
 TEST(HostileResultsCli, AFolderHoldingALinkIsRefusedAndTheLinkedFileUnchanged) {
-  const auto dir = scratch("linked");
+  const auto dir = ssr::test_support::scratch_dir("hostile_cli_linked");
   ASSERT_EQ(run_cli("episodes --scenes " + kScene + " --per-scene 1 --out " + (dir / "e.jsonl").string()).exit_code, 0);
   const std::string eval = "eval --planners random --max-steps 20 --jobs 1 --episodes " + (dir / "e.jsonl").string() +
                            " --out " + (dir / "out").string();

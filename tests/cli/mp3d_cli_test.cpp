@@ -4,7 +4,6 @@
 // evaluated with the oracle, with and without the semantic mesh; a malformed `.house` line and
 // a semantic mesh without its `.house` give "error: <that file>: ..." and exit 2.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -12,6 +11,7 @@
 
 #include "cli/cli_runner.hpp"
 #include "ssr/core/file_io.hpp"
+#include "support/test_support.hpp"
 
 namespace {
 
@@ -25,10 +25,8 @@ const std::string kMp3dTwoRooms = std::string(SSR_SOURCE_DIR) + "/tests/data/sce
 class Mp3dCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ssr_mp3d_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
+    dir_ = ssr::test_support::absent_scratch_path(
+        "mp3d_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     const CliRun run =
         run_cli("scene export " + kMp3dTwoRooms + " --format mp3d --episodes 3 --out " + dir_.string());
     ASSERT_EQ(run.exit_code, 0) << run.output;

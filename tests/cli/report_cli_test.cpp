@@ -9,6 +9,7 @@
 #include "cli/cli_runner.hpp"
 #include "ssr/core/file_io.hpp"
 #include "eval/report_fixtures.hpp"
+#include "support/test_support.hpp"
 
 namespace {
 
@@ -23,9 +24,7 @@ ssr::eval::EpisodeResult result(const std::string& planner, int episode, bool su
 }
 
 TEST(ReportCli, RegeneratesSummaryAndPlots) {
-  const fs::path dir = fs::temp_directory_path() / std::string("ssr_report_cli_").append(std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = ssr::test_support::scratch_dir("report_cli");
   std::string lines;
   for (int i = 0; i < 12; ++i) {
     lines += ssr::eval::result_to_json_line(result("ssr", i, i < 9)) + "\n";
@@ -50,9 +49,7 @@ TEST(ReportCli, RegeneratesSummaryAndPlots) {
 }
 
 TEST(ReportCli, MissingOrCorruptInputExitsWithTwo) {
-  const fs::path dir = fs::temp_directory_path() / std::string("ssr_report_cli_bad_").append(std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = ssr::test_support::scratch_dir("report_cli_bad");
   auto run = run_cli(std::string("report ").append(dir.string()));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("episodes.jsonl not found"), std::string::npos) << run.output;

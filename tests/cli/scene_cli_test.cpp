@@ -10,6 +10,7 @@
 
 #include "cli/cli_runner.hpp"
 #include "ssr/core/file_io.hpp"
+#include "support/test_support.hpp"
 
 namespace {
 
@@ -17,10 +18,6 @@ using ssr::testing::CliRun;
 using ssr::testing::run_cli;
 
 const std::string kFixtures = std::string(SSR_SOURCE_DIR) + "/tests/data/scenes/";
-
-std::filesystem::path temp(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("ssr_scene_cli_test_" + name);
-}
 
 TEST(SceneCli, InfoPrintsSummaryAndReachability) {
   const CliRun run = run_cli("scene info " + kFixtures + "closed_room.json");
@@ -62,7 +59,8 @@ TEST(SceneCli, GoalsListsInstancesAndTheirViewPoints) {
 }
 
 TEST(SceneCli, BadFileExitsTwoWithTheValidationMessage) {
-  const auto bad = temp("bad.json");
+  const auto dir = ssr::test_support::scratch_dir("scene_cli_bad_file");
+  const auto bad = dir / "bad.json";
   std::string text = ssr::read_file(kFixtures + "two_rooms.json");
   const std::string needle = "\"size\": [0.1, 1.2, 0.7]";
   text.replace(text.find(needle), needle.size(), "\"size\": [0.1, -0.2, 0.7]");
@@ -75,7 +73,7 @@ TEST(SceneCli, BadFileExitsTwoWithTheValidationMessage) {
         << sub;
   }
   std::filesystem::remove(bad);
-  const CliRun missing = run_cli("scene info " + temp("does_not_exist.json").string());
+  const CliRun missing = run_cli("scene info " + (dir / "does_not_exist.json").string());
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_EQ(missing.output.rfind("error: ", 0), 0u) << missing.output;
   const CliRun not_json =
@@ -85,7 +83,7 @@ TEST(SceneCli, BadFileExitsTwoWithTheValidationMessage) {
 }
 
 TEST(SceneCli, RenderWritesAPngOfTheRequestedWidth) {
-  const auto out = temp("render.png");
+  const auto out = ssr::test_support::scratch_dir("scene_cli_render") / "render.png";
   std::filesystem::remove(out);
   const CliRun run = run_cli("scene render " + kFixtures + "two_rooms.json --out " + out.string() +
                              " --width 640");

@@ -2,13 +2,13 @@
 // Numeric flags parsed strictly, counts bounded, unknown names refused, error messages of sane
 // length: each case was accepted (or echoed 100 KB) before.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
 #include "cli/cli_runner.hpp"
 #include "ssr/core/file_io.hpp"
+#include "support/test_support.hpp"
 
 namespace strict_flags_cli {
 
@@ -47,8 +47,7 @@ TEST(StrictFlags, UnknownNamesAreRefused) {
 }
 
 TEST(StrictFlags, AnUnknownReportReferenceIsRefused) {
-  const auto dir = fs::temp_directory_path() / ("ssr_strict_report_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const auto dir = ssr::test_support::absent_scratch_path("strict_report");
   ASSERT_EQ(run_cli("episodes --scenes " + kScene + " --per-scene 1 --out " + (dir / "e.jsonl").string()).exit_code, 0);
   ASSERT_EQ(run_cli("eval --planners random --max-steps 20 --jobs 1 --episodes " + (dir / "e.jsonl").string() +
                     " --out " + (dir / "out").string())

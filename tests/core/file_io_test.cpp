@@ -17,8 +17,7 @@
 namespace ssr {
 
 TEST(FileIo, AtomicWriteReplacesContentAndLeavesNoTempFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "ssr_file_io_test";
-  std::filesystem::remove_all(dir);
+  const auto dir = test_support::absent_scratch_path("file_io_atomic");
   const auto file = dir / "nested" / "out.txt";
   write_file_atomic(file, "first");
   write_file_atomic(file, "second");
@@ -31,7 +30,7 @@ TEST(FileIo, AtomicWriteReplacesContentAndLeavesNoTempFile) {
 }
 
 TEST(FileIo, AppendLineAddsNewlines) {
-  const auto file = std::filesystem::temp_directory_path() / "ssr_append_test.jsonl";
+  const auto file = test_support::scratch_dir("file_io_append_lines") / "append.jsonl";
   std::filesystem::remove(file);
   append_line(file, "{\"a\":1}");
   append_line(file, "{\"a\":2}");
@@ -51,14 +50,6 @@ TEST(FileIo, MissingFileErrorNamesThePath) {
 namespace {
 
 using test_support::error_of;
-
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("ssr_file_io_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 int entries(const std::filesystem::path& dir) {
   int n = 0;
@@ -82,7 +73,7 @@ TEST(FileIo, CharacterDevicesAreWrittenThroughNeverReplaced) {
 }
 
 TEST(FileIo, DirectoriesFifosAndBadParentsAreRefusedAndLeaveNoTempFile) {
-  const auto dir = scratch("special");
+  const auto dir = test_support::scratch_dir("file_io_special");
   std::filesystem::create_directories(dir / "sub");
   EXPECT_NE(error_of([&] { write_file_atomic(dir / "sub", "x"); }).find("Is a directory"),
             std::string::npos);
@@ -104,7 +95,7 @@ TEST(FileIo, DirectoriesFifosAndBadParentsAreRefusedAndLeaveNoTempFile) {
 }
 
 TEST(FileIo, ASymbolicLinkKeepsPointingAtTheNewContent) {
-  const auto dir = scratch("link");
+  const auto dir = test_support::scratch_dir("file_io_link");
   write_file_atomic(dir / "target.json", "old");
   std::filesystem::create_symlink("target.json", dir / "link.json");
   write_file_atomic(dir / "link.json", "new");
@@ -115,7 +106,7 @@ TEST(FileIo, ASymbolicLinkKeepsPointingAtTheNewContent) {
 }
 
 TEST(FileIo, AppendWritesALargeRecordWhole) {
-  const auto dir = scratch("append");
+  const auto dir = test_support::scratch_dir("file_io_append");
   const std::string big(3 << 20, 'r');
   append_line(dir / "r.jsonl", "a");
   append_line(dir / "r.jsonl", big);
@@ -124,7 +115,7 @@ TEST(FileIo, AppendWritesALargeRecordWhole) {
 }
 
 TEST(FileIo, OnlyRegularFilesAreReadAndTheirKindIsNamed) {
-  const auto dir = scratch("read_kinds");
+  const auto dir = test_support::scratch_dir("file_io_read_kinds");
   EXPECT_EQ(error_of([&] { read_file(dir); }),
             dir.string() + ": cannot read: a directory, not a regular file");
   // /dev/zero read until std::bad_alloc (exit 3).
@@ -146,7 +137,7 @@ TEST(FileIo, OnlyRegularFilesAreReadAndTheirKindIsNamed) {
 
 TEST(FileIo, ANameThatFitsIsWrittenHoweverLongTheTempSuffix) {
   // A 250-byte output name was refused: its temporary file's name exceeded 255 bytes.
-  const auto dir = scratch("long_name");
+  const auto dir = test_support::scratch_dir("file_io_long_name");
   const auto file = dir / (std::string(245, 'n') + ".json");
   write_file_atomic(file, "x");
   EXPECT_EQ(read_file(file), "x");
@@ -157,7 +148,7 @@ TEST(FileIo, ANameThatFitsIsWrittenHoweverLongTheTempSuffix) {
 }
 
 TEST(FileIo, AFileLargerThanItsCapIsRefusedBeforeItIsRead) {
-  const auto dir = scratch("read_cap");
+  const auto dir = test_support::scratch_dir("file_io_read_cap");
   write_file_atomic(dir / "f", "12345678901");
   EXPECT_EQ(read_file(dir / "f", 11), "12345678901");
   EXPECT_EQ(error_of([&] { read_file(dir / "f", 10); }),

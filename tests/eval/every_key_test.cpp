@@ -326,7 +326,10 @@ INSTANTIATE_TEST_SUITE_P(Sections, EveryKey, testing::ValuesIn(kSections),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 TEST(EveryKeyList, KnowsEverySection) {
-  EXPECT_EQ(config_sections(), kSections);
+  // Planners other tests of this process register (test_*) are sections too; they are not ours.
+  std::vector<std::string> sections = config_sections();
+  std::erase_if(sections, [](const std::string& s) { return s.starts_with("test_"); });
+  EXPECT_EQ(sections, kSections);
 }
 
 // A key of `section` ("*": of some planner section) in `ssrzson config`.

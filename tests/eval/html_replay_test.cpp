@@ -11,6 +11,7 @@
 #include "ssr/core/error.hpp"
 #include "ssr/core/file_io.hpp"
 #include "ssr/sim/palette.hpp"
+#include "support/test_support.hpp"
 
 namespace ssr::eval {
 namespace {
@@ -69,7 +70,7 @@ TEST(HtmlReplay, RecorderKeepsEveryKthSnapshotAndTheLast) {
 }
 
 TEST(HtmlReplay, ReplayPathIsSafeAndCreatesTheDirectory) {
-  const auto dir = std::filesystem::temp_directory_path() / ("ssr_replay_path_" + std::to_string(::getpid()));
+  const auto dir = test_support::absent_scratch_path("replay_path");
   const auto p = replay_path(dir, "ssr@no/llm", "house 01-3");
   EXPECT_EQ(p, dir / "ssr@no%2Fllm" / "house%2001-3.html");
   EXPECT_TRUE(std::filesystem::is_directory(dir / "ssr@no%2Fllm"));
@@ -143,7 +144,7 @@ TEST(HtmlReplay, PageIsSelfContainedAndScriptSafe) {
   EXPECT_NE(page.find("id=\"play\""), std::string::npos);
   EXPECT_EQ(page.find("/*SSR_REPLAY_DATA*/"), std::string::npos);
   for (unsigned char c : page) EXPECT_LT(c, 0x80);  // non-ASCII is \u-escaped
-  const auto path = std::filesystem::temp_directory_path() / ("ssr_replay_" + std::to_string(::getpid()) + ".html");
+  const auto path = test_support::scratch_dir("replay_page") / "replay.html";
   write_html_replay(path, f.truth->scene(), f.episode, f.run, f.recorder);
   EXPECT_EQ(read_file(path), page);
   std::filesystem::remove(path);

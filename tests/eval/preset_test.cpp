@@ -91,8 +91,7 @@ TEST(Preset, SetAppliesAfterThePreset) {
 }
 
 TEST(Preset, FilesUnknownNamesAndForeignSectionsAreErrors) {
-  const auto dir = std::filesystem::temp_directory_path() / "ssr_preset_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = test_support::scratch_dir("preset_files");
   write_file_atomic(dir / "narrow.yaml", "camera: {horizontal_fov_deg: 60}\nlidar: {enabled: false}\ncamera_extra: 1\n");
   try {
     load_preset((dir / "narrow.yaml").string());

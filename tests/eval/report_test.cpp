@@ -30,13 +30,6 @@ std::vector<EpisodeResult> three_planners() {
   return out;
 }
 
-fs::path temp_dir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("ssr_report_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 TEST(Report, IntervalsAndPairedComparison) {
   ReportOptions options;
   options.plots = false;
@@ -167,7 +160,7 @@ TEST(Report, DeterministicForSeed) {
 }
 
 TEST(Report, RegenerateWritesFilesAndToleratesTornLastLine) {
-  const auto dir = temp_dir("regen");
+  const auto dir = test_support::scratch_dir("report_test_regen");
   std::string text;
   for (const auto& r : three_planners()) text += result_to_json_line(r) + "\n";
   write_file_atomic(dir / "episodes.jsonl", text + "{\"planner\": \"ss");
@@ -187,7 +180,7 @@ TEST(Report, RegenerateWritesFilesAndToleratesTornLastLine) {
 }
 
 TEST(Report, RegenerateRejectsMissingEmptyAndCorruptFiles) {
-  const auto dir = temp_dir("bad");
+  const auto dir = test_support::scratch_dir("report_test_bad");
   auto message = [&] {
     try {
       regenerate_report(dir, {}, nullptr);

@@ -2,12 +2,13 @@
 #include "ssr/reasoning/cache_file.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
+#include <string>
 
 #include "ssr/core/error.hpp"
 #include "ssr/core/file_io.hpp"
+#include "support/test_support.hpp"
 
 namespace ssr::reasoning {
 namespace {
@@ -15,9 +16,9 @@ namespace {
 using namespace std::chrono_literals;
 
 struct CacheFileTest : ::testing::Test {
-  std::filesystem::path path = std::filesystem::temp_directory_path() /
-                               ("ssr_cache_file_test_" + std::to_string(::getpid()) + "_" +
-                                ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".jsonl");
+  std::filesystem::path path =
+      test_support::scratch_dir("cache_file_test") /
+      (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".jsonl");
   FakeClock clock;
   void SetUp() override { std::filesystem::remove(path); }
   void TearDown() override { std::filesystem::remove(path); }

@@ -3,10 +3,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <fstream>
+#include <string>
 #include <thread>
 
 #include "ssr/core/error.hpp"
@@ -14,6 +14,7 @@
 #include "ssr/reasoning/kb_parser.hpp"
 #include "ssr/reasoning/kb_scorer.hpp"
 #include "ssr/reasoning/openai_backend.hpp"
+#include "support/test_support.hpp"
 
 namespace ssr::reasoning {
 namespace {
@@ -50,9 +51,9 @@ struct ReasonerTest : ::testing::Test {
       std::make_shared<CountingParser>(std::make_shared<KbInstructionParser>(kb));
   std::shared_ptr<CountingScorer> scorer = std::make_shared<CountingScorer>(std::make_shared<KbRelevanceScorer>(kb));
   std::shared_ptr<FakeClock> clock = std::make_shared<FakeClock>();
-  std::filesystem::path file = std::filesystem::temp_directory_path() /
-                               ("ssr_reasoner_test_" + std::to_string(::getpid()) + "_" +
-                                ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".jsonl");
+  std::filesystem::path file =
+      test_support::scratch_dir("reasoner_test") /
+      (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".jsonl");
   void TearDown() override { std::filesystem::remove(file); }
 
   ReasoningBackend backend(const std::string& version = "v1") {

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "ssr/core/error.hpp"
+#include "support/test_support.hpp"
 
 namespace ssr::reasoning {
 namespace {
@@ -165,8 +166,7 @@ TEST(KnowledgeBase, ModifiersAndRoomAdjacency) {
 }
 
 TEST(KnowledgeBase, LoadsFromADirectory) {
-  const auto dir = std::filesystem::temp_directory_path() / ("ssr_kb_dir_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = test_support::scratch_dir("kb_dir_test");
   std::ofstream(dir / "a_rooms.yaml") << kRooms;
   std::ofstream(dir / "b_objects.yaml") << "about: t\nobjects:\n  stove: {rooms: {kitchen: 1}, synonyms: [hob]}\n";
   std::ofstream(dir / "notes.txt") << "ignored";

@@ -10,6 +10,7 @@
 #include "fixture_paths.hpp"
 #include "ssr/core/error.hpp"
 #include "ssr/sim/scene_geometry.hpp"
+#include "support/test_support.hpp"
 
 namespace ssr::sim {
 namespace {
@@ -98,7 +99,7 @@ TEST(FloorPlanCanvas, PngHasTheCanvasSizeAndPixels) {
   const Scene scene = load_scene(kFixtures + "single_room_chair.json");
   FloorPlanStyle style;
   style.width_px = 420;
-  const auto path = std::filesystem::temp_directory_path() / "ssr_floor_plan_test.png";
+  const auto path = test_support::scratch_dir("floor_plan_png") / "floor_plan.png";
   render_scene_png(scene, path, style);
   cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
   ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);

@@ -12,6 +12,7 @@
 #include "ssr/core/error.hpp"
 #include "ssr/core/file_io.hpp"
 #include "ssr/sim/scene.hpp"
+#include "support/test_support.hpp"
 
 namespace ssr::sim {
 namespace {
@@ -243,7 +244,7 @@ TEST(SceneParse, ReadsEveryField) {
 }
 
 TEST(SceneParse, LoadSceneNamesThePathInErrors) {
-  const auto path = std::filesystem::temp_directory_path() / "ssr_scene_parse_test_bad.json";
+  const auto path = test_support::scratch_dir("scene_parse_path") / "bad.json";
   write_file_atomic(path, "{\"format\": \"ssr-scene/0\"}");
   try {
     load_scene(path);
