@@ -98,6 +98,15 @@ Pose2 drive(const Pose2& pose, const std::vector<Vec2>& path) {
   return p;
 }
 
+// A planner context whose config holds one `key=value` override.
+PolicyContext context_with(const std::string& assignment) {
+  YAML::Node config;
+  apply_override(config, assignment);
+  PolicyContext ctx;
+  ctx.config = config;
+  return ctx;
+}
+
 struct RunResult {
   Pose2 final_pose;
   bool stopped = false;
@@ -237,13 +246,7 @@ TEST(SsrPolicy, TheCoverageMemoryKeysDecideWhichRegionsBecomeWorthless) {
 }
 
 TEST(SsrPolicy, PlannersRefuseTheKeysTheyIgnore) {
-  auto with = [](const char* assignment) {
-    YAML::Node config;
-    apply_override(config, assignment);
-    PolicyContext ctx;
-    ctx.config = config;
-    return ctx;
-  };
+  const auto with = context_with;
   // Semantics: ssr reads them, neither geometric planner does.
   EXPECT_NO_THROW(make_policy("ssr", with("lambda2=0.3")));
   EXPECT_THROW(make_policy("ssr_geometric", with("lambda2=0.3")), Error);
@@ -287,6 +290,30 @@ TEST(SsrPolicy, ReplansAtMostEveryReplanPeriod) {
   EXPECT_GE(s.counters.at("replans"), 10);
   for (const char* stage : {"mapping", "reasoning", "viewpoints", "regions"}) {
     EXPECT_TRUE(s.stage_ms.count(stage)) << stage;
+  }
+}
+
+TEST(SsrPolicy, StartLookAroundTurnsInPlaceBeforeTheFirstPlanOfEachEpisode) {
+  const MiniWorld world = room_with_exit();
+  auto policy = make_policy("ssr", context_with("start_look_around=3"));
+  for (int episode = 0; episode < 2; ++episode) {
+    policy->reset({"toilet", "find a toilet"});
+    Pose2 pose{-1.5, 0.5, 0.4};
+    for (int k = 1; k <= 3; ++k) {
+      const Command c = policy->step(world.observe(0.5 * k, pose));
+      ASSERT_FALSE(c.stop);
+      EXPECT_TRUE(c.path.empty()) << "turn " << k;
+      ASSERT_TRUE(c.heading.has_value());
+      EXPECT_NEAR(*c.heading, wrap_angle(pose.yaw - M_PI / 6), 1e-12);  // TURN_RIGHT, 30 deg
+      EXPECT_EQ(c.reason, "look around before the first plan (" + std::to_string(k) + "/3)");
+      pose.yaw = *c.heading;
+    }
+    const Command first_plan = policy->step(world.observe(2.0, pose));
+    EXPECT_FALSE(first_plan.path.empty()) << first_plan.reason;
+    EXPECT_EQ(policy->stats().counters.at("start_look_around_turns"), 3);
+  }
+  for (const char* bad : {"start_look_around=-1", "start_look_around=25"}) {
+    EXPECT_THROW(make_policy("ssr", context_with(bad)), Error) << bad;
   }
 }
 

@@ -59,6 +59,7 @@ constexpr int kMaxGlobalSamplesPerRegion = 100;
 constexpr double kMaxSensorRange = 50.0;        // m: beyond the 40 m lidar
 constexpr double kMaxQueryRadius = 20.0;        // m: every radius of a semantic-index query
 constexpr double kMinSubregionSize = 1.0;       // m
+constexpr int kMaxStartLookAround = 24;         // two full turns of 30 deg
 constexpr double kMaxTspTimeBudgetMs = 1000.0;  // one cycle's tour improvement
 
 }  // namespace
@@ -78,6 +79,7 @@ SsrOptions SsrOptions::with_sensor(const SensorDescription& sensor) const {
 bool SsrOptions::is_valid(std::string* error) const {
   Checker c{error};
   c.positive("replan_period_s", replan_period_s);
+  c.int_in_range("start_look_around", start_look_around, 0, kMaxStartLookAround);
   c.positive("local_horizon_size", local_horizon_size);
   c.int_in_range("viewpoint_samples", viewpoint_samples, 1, kMaxViewpointSamples);
   c.non_negative("lambda1", lambda1);
@@ -159,6 +161,7 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   ConfigReader r(node, source);
   // Every planner of the pipeline: the cycle, the viewpoints' geometry, the local tour.
   r.get("replan_period_s", o.replan_period_s);
+  r.get("start_look_around", o.start_look_around);
   r.get("local_horizon_size", o.local_horizon_size);
   r.get("viewpoint_samples", o.viewpoint_samples);
   r.get("lambda1", o.lambda1);

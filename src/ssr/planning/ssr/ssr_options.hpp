@@ -30,6 +30,9 @@ struct SsrOptions {
 
   // --- cycle ---------------------------------------------------------------------------------
   double replan_period_s = 0.5;  ///< new plan at most every this many seconds of Observation::time
+  /// Turn in place this many steps (30 deg each, TURN_RIGHT) before the first plan of an episode,
+  /// so the camera has looked all around before semantics choose; 0 = off.
+  int start_look_around = 0;
 
   // --- viewpoint level (§III-C) --------------------------------------------------------------
   double local_horizon_size = 10.0;  ///< side of the square local horizon centred on the robot [m]

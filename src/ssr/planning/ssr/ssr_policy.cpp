@@ -141,6 +141,7 @@ void SsrPolicy::reset(const Goal& goal) {
   path_heading_.reset();
   facing_.reset();
   facing_cycles_left_ = 0;
+  look_around_left_ = options_.start_look_around;
   reason_.clear();
   mode_ = "explore";
   stats_ = {};
@@ -196,11 +197,26 @@ Command SsrPolicy::step(const Observation& obs) {
   }
   const bool due = !last_plan_time_ || obs.time - *last_plan_time_ >= options_.replan_period_s - 1e-9;
   prune_path(robot);
+  if (auto turn = look_around_first(obs.pose)) return *turn;
   if (auto turn = face_viewpoint_heading(obs.pose)) return *turn;
   if (!due && !path_.empty()) {
     return Command{.path = path_, .reason = reason_, .heading = path_goal_ ? path_heading_ : std::nullopt};
   }
   return plan(obs);
+}
+
+// start_look_around: before the first plan, turn in place (TURN_RIGHT, as dwfe looks around) so
+// the camera's detections from every side are in the room beliefs when the first region is
+// chosen. A goal already confirmed ends it (the approach comes first).
+std::optional<Command> SsrPolicy::look_around_first(const Pose2& pose) {
+  if (look_around_left_ <= 0 || stop_.target()) return std::nullopt;
+  const int turn = options_.start_look_around - look_around_left_ + 1;
+  --look_around_left_;
+  ++stats_.counters["start_look_around_turns"];
+  stop_.turned_in_place();
+  char why[64];
+  std::snprintf(why, sizeof why, "look around before the first plan (%d/%d)", turn, options_.start_look_around);
+  return Command{.reason = why, .heading = wrap_angle(pose.yaw - M_PI / 6)};
 }
 
 // Arrived at a viewpoint scored for one heading (a narrow camera): turn to it before the next

@@ -88,6 +88,7 @@ class SsrPolicy final : public Policy {
   /// `heading`: the yaw to face at the goal (Command::heading), for a viewpoint scored for one.
   Command follow(std::vector<Vec2> path, const Vec2& goal, std::string reason, std::string mode,
                  GoalKind kind = GoalKind::kOther, std::optional<double> heading = std::nullopt);
+  std::optional<Command> look_around_first(const Pose2& pose);
   std::optional<Command> face_viewpoint_heading(const Pose2& pose);
   /// The heading a viewpoint was scored for; none when the sensor sees all around.
   std::optional<double> view_heading(const Viewpoint& v) const;
@@ -139,6 +140,7 @@ class SsrPolicy final : public Policy {
   std::optional<double> path_heading_;  ///< heading to face at path_goal_ (a narrow camera's viewpoint)
   std::optional<double> facing_;        ///< arrived: turning to this heading before the next plan
   int facing_cycles_left_ = 0;
+  int look_around_left_ = 0;            ///< start_look_around turns still to make this episode
   GoalKind goal_kind_ = GoalKind::kOther;
   std::optional<mapping::RegionIndex> goal_region_;  ///< target region of a kRegion goal
   std::optional<double> last_plan_time_;
