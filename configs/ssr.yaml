@@ -11,6 +11,7 @@ use_two_phase_search: true   # phase-one strong-association search before the Ga
 # --- control cycle ---
 replan_period_s: 0.5         # new plan at most every this many seconds of observation time
 start_look_around: 0         # turn in place this many 30 deg steps before the first plan (12 = all around); 0 = off
+goal_look_around: 0          # the same on reaching each exploration goal, instead of facing its heading; 0 = off
 
 # --- viewpoint level (§III-C) ---
 local_horizon_size: 10.0     # side of the square local horizon around the robot [m] (TARE: 30 indoor, 6 Matterport-scale)

@@ -10,7 +10,7 @@ namespace ssr::planning::ssr_planner {
 namespace {
 
 // Flat keys of SsrOptions; update with the struct (the test then checks configs/ssr.yaml lists them).
-constexpr std::size_t kSsrKeyCount = 102;
+constexpr std::size_t kSsrKeyCount = 103;
 
 std::string load_error(const std::string& yaml) {
   try {
@@ -136,6 +136,7 @@ TEST(SsrOptions, ShippedConfigEqualsTheDefaults) {
   EXPECT_EQ(o.occupancy.max_range, d.occupancy.max_range);
   EXPECT_EQ(o.commit_to_goal, d.commit_to_goal);
   EXPECT_EQ(o.start_look_around, d.start_look_around);
+  EXPECT_EQ(o.goal_look_around, d.goal_look_around);
   EXPECT_EQ(o.camera_coverage, d.camera_coverage);
   EXPECT_EQ(o.region_distance_scale, d.region_distance_scale);
   EXPECT_EQ(o.stop.verify_distance, d.stop.verify_distance);

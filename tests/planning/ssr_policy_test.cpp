@@ -310,7 +310,7 @@ TEST(SsrPolicy, StartLookAroundTurnsInPlaceBeforeTheFirstPlanOfEachEpisode) {
     }
     const Command first_plan = policy->step(world.observe(2.0, pose));
     EXPECT_FALSE(first_plan.path.empty()) << first_plan.reason;
-    EXPECT_EQ(policy->stats().counters.at("start_look_around_turns"), 3);
+    EXPECT_EQ(policy->stats().counters.at("look_around_first_turns"), 3);
   }
   for (const char* bad : {"start_look_around=-1", "start_look_around=25"}) {
     EXPECT_THROW(make_policy("ssr", context_with(bad)), Error) << bad;

@@ -80,6 +80,7 @@ bool SsrOptions::is_valid(std::string* error) const {
   Checker c{error};
   c.positive("replan_period_s", replan_period_s);
   c.int_in_range("start_look_around", start_look_around, 0, kMaxStartLookAround);
+  c.int_in_range("goal_look_around", goal_look_around, 0, kMaxStartLookAround);
   c.positive("local_horizon_size", local_horizon_size);
   c.int_in_range("viewpoint_samples", viewpoint_samples, 1, kMaxViewpointSamples);
   c.non_negative("lambda1", lambda1);
@@ -162,6 +163,7 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
   // Every planner of the pipeline: the cycle, the viewpoints' geometry, the local tour.
   r.get("replan_period_s", o.replan_period_s);
   r.get("start_look_around", o.start_look_around);
+  r.get("goal_look_around", o.goal_look_around);
   r.get("local_horizon_size", o.local_horizon_size);
   r.get("viewpoint_samples", o.viewpoint_samples);
   r.get("lambda1", o.lambda1);

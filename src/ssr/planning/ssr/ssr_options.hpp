@@ -33,6 +33,9 @@ struct SsrOptions {
   /// Turn in place this many steps (30 deg each, TURN_RIGHT) before the first plan of an episode,
   /// so the camera has looked all around before semantics choose; 0 = off.
   int start_look_around = 0;
+  /// The same on reaching each exploration goal (a viewpoint or a region's anchor), instead of
+  /// turning to the viewpoint's heading; 0 = off.
+  int goal_look_around = 0;
 
   // --- viewpoint level (§III-C) --------------------------------------------------------------
   double local_horizon_size = 10.0;  ///< side of the square local horizon centred on the robot [m]

@@ -141,7 +141,8 @@ void SsrPolicy::reset(const Goal& goal) {
   path_heading_.reset();
   facing_.reset();
   facing_cycles_left_ = 0;
-  look_around_left_ = options_.start_look_around;
+  look_around_left_ = look_around_turns_ = options_.start_look_around;
+  look_around_why_ = "look around before the first plan";
   reason_.clear();
   mode_ = "explore";
   stats_ = {};
@@ -210,12 +211,12 @@ Command SsrPolicy::step(const Observation& obs) {
 // chosen. A goal already confirmed ends it (the approach comes first).
 std::optional<Command> SsrPolicy::look_around_first(const Pose2& pose) {
   if (look_around_left_ <= 0 || stop_.target()) return std::nullopt;
-  const int turn = options_.start_look_around - look_around_left_ + 1;
+  const int turn = look_around_turns_ - look_around_left_ + 1;
   --look_around_left_;
-  ++stats_.counters["start_look_around_turns"];
+  ++stats_.counters["look_around_first_turns"];
   stop_.turned_in_place();
-  char why[64];
-  std::snprintf(why, sizeof why, "look around before the first plan (%d/%d)", turn, options_.start_look_around);
+  char why[80];
+  std::snprintf(why, sizeof why, "%s (%d/%d)", look_around_why_, turn, look_around_turns_);
   return Command{.reason = why, .heading = wrap_angle(pose.yaw - M_PI / 6)};
 }
 
@@ -241,7 +242,10 @@ std::optional<Command> SsrPolicy::face_viewpoint_heading(const Pose2& pose) {
 void SsrPolicy::prune_path(const Vec2& robot) {
   while (path_.size() > 1 && distance(robot, path_.front()) <= options_.waypoint_reached) path_.erase(path_.begin());
   if (path_.size() == 1 && distance(robot, path_.front()) <= options_.viewpoint_reached) {
-    if (path_goal_ && path_heading_) {
+    if (path_goal_ && options_.goal_look_around > 0 && goal_kind_ != GoalKind::kOther) {
+      look_around_left_ = look_around_turns_ = options_.goal_look_around;
+      look_around_why_ = "look around at the goal reached";
+    } else if (path_goal_ && path_heading_) {
       facing_ = path_heading_;
       facing_cycles_left_ = kViewHeadings / 2;
     }

@@ -140,7 +140,9 @@ class SsrPolicy final : public Policy {
   std::optional<double> path_heading_;  ///< heading to face at path_goal_ (a narrow camera's viewpoint)
   std::optional<double> facing_;        ///< arrived: turning to this heading before the next plan
   int facing_cycles_left_ = 0;
-  int look_around_left_ = 0;            ///< start_look_around turns still to make this episode
+  int look_around_left_ = 0;            ///< turns in place still to make (start_look_around, goal_look_around)
+  int look_around_turns_ = 0;           ///< of how many
+  const char* look_around_why_ = "";
   GoalKind goal_kind_ = GoalKind::kOther;
   std::optional<mapping::RegionIndex> goal_region_;  ///< target region of a kRegion goal
   std::optional<double> last_plan_time_;
