@@ -59,7 +59,7 @@ constexpr int kMaxGlobalSamplesPerRegion = 100;
 constexpr double kMaxSensorRange = 50.0;        // m: beyond the 40 m lidar
 constexpr double kMaxQueryRadius = 20.0;        // m: every radius of a semantic-index query
 constexpr double kMinSubregionSize = 1.0;       // m
-constexpr int kMaxStartLookAround = 24;         // two full turns of 30 deg
+constexpr int kMaxLookAroundTurns = 24;        // two full turns of 30 deg
 constexpr double kMaxTspTimeBudgetMs = 1000.0;  // one cycle's tour improvement
 
 }  // namespace
@@ -79,8 +79,8 @@ SsrOptions SsrOptions::with_sensor(const SensorDescription& sensor) const {
 bool SsrOptions::is_valid(std::string* error) const {
   Checker c{error};
   c.positive("replan_period_s", replan_period_s);
-  c.int_in_range("start_look_around", start_look_around, 0, kMaxStartLookAround);
-  c.int_in_range("goal_look_around", goal_look_around, 0, kMaxStartLookAround);
+  c.int_in_range("start_look_around", start_look_around, 0, kMaxLookAroundTurns);
+  c.int_in_range("goal_look_around", goal_look_around, 0, kMaxLookAroundTurns);
   c.positive("local_horizon_size", local_horizon_size);
   c.int_in_range("viewpoint_samples", viewpoint_samples, 1, kMaxViewpointSamples);
   c.non_negative("lambda1", lambda1);

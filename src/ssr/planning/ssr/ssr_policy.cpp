@@ -206,9 +206,10 @@ Command SsrPolicy::step(const Observation& obs) {
   return plan(obs);
 }
 
-// start_look_around: before the first plan, turn in place (TURN_RIGHT, as dwfe looks around) so
-// the camera's detections from every side are in the room beliefs when the first region is
-// chosen. A goal already confirmed ends it (the approach comes first).
+// start_look_around, goal_look_around: turn in place (TURN_RIGHT, as dwfe looks around) before the
+// first plan, so the camera's detections from every side are in the room beliefs when the first
+// region is chosen, or at an exploration goal reached. A goal already confirmed ends the turns
+// (the approach comes first).
 std::optional<Command> SsrPolicy::look_around_first(const Pose2& pose) {
   if (look_around_left_ <= 0 || stop_.target()) return std::nullopt;
   const int turn = look_around_turns_ - look_around_left_ + 1;
