@@ -4,7 +4,13 @@ about: >-
   Every object distribution in objects_*.yaml is over exactly these names. `adjacency` says how
   often one room type opens onto another (through a door or an open plan), from the same common
   knowledge of floor plans: 1 = almost always (kitchen-dining room), 0.3 = sometimes; not listed =
-  rarely. Symmetric.
+  rarely. Symmetric. `areas` gives, for the room types public room-size guides list, the floor
+  area of a small and of a large room of that type (m², converted from the guides' feet; read here
+  as about the 10th and 90th percentile): from dailycivil.com/standard-room-sizes-1 (foyer,
+  powder room, living, dining, family room, kitchen), homenish.com/standard-room-sizes (bedroom,
+  master bedroom and bathroom, walk-in closet) and felttheater.com "Standard Room Sizes:
+  Guidelines and Requirements for Residential Spaces" (home office); types the guides give no
+  area for (a hallway is given a width, not an area) have none.
 
 rooms:
   bedroom: sleeping room of a home or hotel
@@ -72,3 +78,14 @@ adjacency:
   - [meeting_room, lobby, 0.5]
   - [lobby, bathroom, 0.4]
   - [gym, bathroom, 0.3]
+
+areas:
+  bathroom: [1.5, 14.9]      # powder room 4 x 4 ft to master bathroom 10 x 16 ft
+  bedroom: [9.3, 35.7]       # bedroom 10 x 10 ft to master bedroom 16 x 24 ft
+  kitchen: [4.6, 22.3]       # 5 x 10 ft to 12 x 20 ft
+  dining_room: [11.1, 23.4]  # 10 x 12 ft to 14 x 18 ft
+  living_room: [20.1, 57.2]  # 12 x 18 ft to 22 x 28 ft
+  family_room: [17.8, 35.7]  # 12 x 16 ft to 16 x 24 ft
+  entryway: [3.3, 11.1]      # foyer 6 x 6 ft to 8 x 15 ft
+  closet: [2.2, 4.5]         # walk-in closet 4 x 6 ft to 6 x 8 ft
+  office: [9.3, 18.6]        # home office 100 to 200 sq ft

@@ -61,6 +61,27 @@ TEST(RoomSegmentation, ADoorwaySplitsTwoRoomsThatTouchInIt) {
   EXPECT_EQ(s.adjacent()[0], std::make_pair(0, 1));
 }
 
+TEST(RoomSegmentation, AreasCountARoomsCellsAndOpenRoomsTouchUnknownSpace) {
+  // 81 x 30 free cells less the wall's 22 (x = 40, all but the 8 doorway rows): 2408 cells.
+  OccupancyGrid g = house(81, 30, 40, 11, 8);
+  RoomSegmentation s;
+  s.compute(g);
+  ASSERT_EQ(s.room_count(), 2);
+  const int left = s.room_of({10, 15}), right = s.room_of({70, 15});
+  EXPECT_NEAR(s.area(left) + s.area(right), 24.08, 1e-9);
+  EXPECT_GE(s.area(left), 12.0 - 1e-9);  // 40 x 30 cells, and perhaps the doorway's 8
+  EXPECT_LE(s.area(left), 12.08 + 1e-9);
+  EXPECT_FALSE(s.open(left));
+  EXPECT_FALSE(s.open(right));
+  // Two cells of the right room's outer wall unknown: that room reaches unknown space, the other
+  // does not; a free cell at the grid's edge does too.
+  g.set_cell({81, 5}, CellState::kUnknown);
+  g.set_cell({81, 6}, CellState::kUnknown);
+  s.compute(g);
+  EXPECT_FALSE(s.open(s.room_of({10, 15})));
+  EXPECT_TRUE(s.open(s.room_of({70, 15})));
+}
+
 TEST(RoomSegmentation, AnOpeningWiderThanADoorIsOneRoom) {
   // 1.6 m opening: its centre is 0.8 m from the wall ends, farther than door_half_width 0.5 m.
   const OccupancyGrid g = house(81, 30, 40, 7, 16);

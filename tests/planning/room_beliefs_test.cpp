@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Room beliefs, the look-ahead value and the trust rule (room_beliefs.hpp), by hand on a tiny
 // knowledge base: rooms (bedroom, bathroom, kitchen), bedroom-bathroom adjacent, ε = 0.02,
-// s = 0.5, a0 = 0.05.
+// s = 0.5, a0 = 0.05; typical areas bathroom [2, 8] m², bedroom [9, 36] m², kitchen none.
 #include "ssr/planning/ssr/room_beliefs.hpp"
 
 #include <gtest/gtest.h>
@@ -24,6 +24,7 @@ objects:
   sink:   {rooms: {bathroom: 0.5, kitchen: 0.5}}
   stove:  {rooms: {kitchen: 1.0}}
 meaningless: [wall]
+areas: {bathroom: [2, 8], bedroom: [9, 36]}
 )";
 
 std::shared_ptr<const reasoning::KnowledgeBase> tiny() {
@@ -208,6 +209,68 @@ TEST(RoomBeliefs, RoomSegmentsNameAWholeRoomAndMixTheRoomsARegionStraddles) {
   EXPECT_NEAR(next.match_of({1, 0}), (11 * eo + 9 * (0.5 * eo + 0.5 * to_bath)) / 20, 1e-12);
   EXPECT_NEAR(next.match_of({0, 0}), eo, 1e-12);
   EXPECT_NEAR(next.match_of({5, 5}), 1.0 / 3, 1e-12);  // nothing known: uniform
+}
+
+TEST(RoomModel, AreaLikelihoodIsALogNormalOfTheTypicalAreasMixedWithABroadOne) {
+  // bathroom [2, 8]: mu = ln 4, sigma = ln 4 / (2 z90) = 0.540866; bedroom [9, 36]: mu = ln 18, the
+  // same sigma. Kitchen (no area) and a 0.1 share of each: the broad [1, 100], mu = ln 10, sigma =
+  // ln 100 / (2 z90) = 1.796717.
+  RoomModel m(tiny(), "toilet");
+  const auto closed4 = m.area_likelihood(4.0, false);
+  // Kitchen: z = (ln 4 - ln 10) / 1.796717 = -0.509979, density exp(-z²/2) / (sigma √(2π)).
+  const double any4 = std::exp(-0.5 * 0.509979 * 0.509979) / (1.796717 * std::sqrt(2 * M_PI));
+  EXPECT_NEAR(any4, 0.1949641, 1e-6);
+  EXPECT_NEAR(closed4[kKitchen], any4, 1e-6);
+  EXPECT_NEAR(closed4[kBath], 0.9 / (0.540866 * std::sqrt(2 * M_PI)) + 0.1 * any4, 1e-6);  // z = 0
+  EXPECT_NEAR(closed4[kBed], 0.0333899, 1e-6);  // z = ln(4 / 18) / sigma = -2.7809
+  // Open: the room is at least that large. A bathroom is at least its median half the time.
+  const auto open4 = m.area_likelihood(4.0, true);
+  EXPECT_NEAR(open4[kKitchen], 0.6949675, 1e-6);  // P(z >= -0.509979)
+  EXPECT_NEAR(open4[kBath], 0.9 * 0.5 + 0.1 * open4[kKitchen], 1e-12);
+  EXPECT_NEAR(open4[kBed], 0.9670571, 1e-6);
+  const auto open30 = m.area_likelihood(30.0, true);  // 30 m² seen: hardly a bathroom
+  EXPECT_NEAR(open30[kBath], 0.0271327, 1e-6);
+  EXPECT_NEAR(open30[kBed], 0.1822656, 1e-6);
+  // No area can rule a type out, and no area is no information.
+  for (const double l : m.area_likelihood(500.0, false)) EXPECT_GT(l, 0.0);
+  EXPECT_EQ(m.area_likelihood(0.0, false), std::vector<double>(3, 1.0));
+}
+
+TEST(RoomBeliefs, AClosedRoomWithoutLabelsBelievesItsArea) {
+  // Two rooms closed by walls, the wall at x = 6.1 m with a doorway: 18.3 m² on the left, 5.4 m²
+  // on the right (one of them also holds the doorway's 8 cells, 0.08 m²). Nothing is seen in them.
+  mapping::OccupancyGrid grid;
+  for (int y = -1; y <= 30; ++y)
+    for (int x = -1; x <= 80; ++x) {
+      const bool wall = x < 0 || y < 0 || x == 80 || y == 30 || (x == 61 && (y < 11 || y > 18));
+      grid.set_cell({x, y}, wall ? mapping::CellState::kOccupied : mapping::CellState::kFree);
+    }
+  RoomBeliefOptions o;
+  o.segment_rooms = true;
+  o.room_areas = true;
+  RoomModel m(tiny(), "toilet", o);  // m = b(bathroom)
+  RoomBeliefs beliefs(m);
+  const mapping::SubregionGrid regions(4.0, 8);
+  beliefs.update(SemanticIndex(std::vector<SemanticPoint>{}), regions, &grid);
+  auto bath_share = [&](double area) {
+    const auto l = m.area_likelihood(area, false);
+    return l[kBath] / (l[kBed] + l[kBath] + l[kKitchen]);
+  };
+  // By hand (as in AreaLikelihoodIsALogNormalOfTheTypicalAreasMixedWithABroadOne): 18.3 m² gives
+  // bathroom 0.03374, bedroom 0.68451, kitchen 0.20983; 5.4 m² gives 0.59006, 0.07666, 0.20936.
+  EXPECT_NEAR(bath_share(18.3), 0.03374 / (0.03374 + 0.68451 + 0.20983), 1e-4);
+  EXPECT_NEAR(bath_share(5.4), 0.59006 / (0.59006 + 0.07666 + 0.20936), 1e-4);
+  // Region (0, 0) lies in the left room; region (1, 0) holds 11 lattice columns of it and 9 of
+  // the right room. ±0.08 m² of doorway moves a share by less than 1e-3.
+  EXPECT_NEAR(beliefs.match_of({0, 0}), bath_share(18.3), 1e-3);
+  EXPECT_NEAR(beliefs.match_of({1, 0}), (11 * bath_share(18.3) + 9 * bath_share(5.4)) / 20, 1e-3);
+  // Without room_areas an unlabelled map says nothing: the uniform belief.
+  RoomBeliefOptions segments_only;
+  segments_only.segment_rooms = true;
+  RoomModel plain(tiny(), "toilet", segments_only);
+  RoomBeliefs none(plain);
+  none.update(SemanticIndex(std::vector<SemanticPoint>{}), regions, &grid);
+  EXPECT_NEAR(none.match_of({0, 0}), 1.0 / 3, 1e-12);
 }
 
 TEST(RoomBeliefs, UnknownShareCountsTheRegionsUnknownCells) {

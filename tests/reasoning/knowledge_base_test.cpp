@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -163,6 +164,30 @@ TEST(KnowledgeBase, ModifiersAndRoomAdjacency) {
               HasSubstr("adjacency: bedroom-kitchen: value must be in (0, 1], got 0"));
   EXPECT_THAT(load_error(bed + "adjacency:\n  - [bedroom, kitchen, 0.5]\n  - [kitchen, bedroom, 0.5]\n"),
               HasSubstr("adjacency: kitchen-bedroom: listed twice"));
+}
+
+TEST(KnowledgeBase, TypicalRoomAreas) {
+  const std::string bed = "about: t\nobjects:\n  bed: {rooms: {bedroom: 1}}\n";
+  const auto kb = KnowledgeBase::from_files({{"rooms.yaml", kRooms}, {"objects.yaml", bed + "areas: {bedroom: [9.3, 35.7]}\n"}});
+  ASSERT_TRUE(kb.room_area(0).has_value());
+  EXPECT_EQ(kb.room_area(0)->small, 9.3);
+  EXPECT_EQ(kb.room_area(0)->large, 35.7);
+  EXPECT_FALSE(kb.room_area(1).has_value());  // kitchen: not listed
+  EXPECT_THAT(load_error(bed + "areas: {kitchn: [4, 20]}\n"),
+              HasSubstr("areas: unknown room type \"kitchn\" (did you mean kitchen?)"));
+  EXPECT_THAT(load_error(bed + "areas: {kitchen: [20, 4]}\n"), HasSubstr("areas.kitchen: need 0 < small < large"));
+  EXPECT_THAT(load_error(bed + "areas: {kitchen: [0, 4]}\n"), HasSubstr("areas.kitchen: need 0 < small < large"));
+  EXPECT_THAT(load_error(bed + "areas: {kitchen: [4, .nan]}\n"), HasSubstr("areas.kitchen: need 0 < small < large"));
+  EXPECT_THAT(load_error(bed + "areas: {kitchen: 4}\n"), HasSubstr("areas.kitchen: expected [small, large] in m²"));
+  EXPECT_THAT(load_error(bed + "areas: {kitchen: [four, 9]}\n"), HasSubstr("areas.kitchen: expected two numbers"));
+  EXPECT_THAT(load_error(bed + "areas: {kitchen: [4, 9], kitchen: [5, 9]}\n"), HasSubstr("kitchen"));
+  // The embedded knowledge base gives areas to the types the room-size guides list, none to a hallway.
+  const auto& embedded = *KnowledgeBase::embedded();
+  const auto& rooms = embedded.rooms();
+  const auto index = [&](const std::string& r) { return static_cast<std::size_t>(std::find(rooms.begin(), rooms.end(), r) - rooms.begin()); };
+  EXPECT_TRUE(embedded.room_area(index("bathroom")).has_value());
+  EXPECT_LT(embedded.room_area(index("bathroom"))->large, embedded.room_area(index("living_room"))->large);
+  EXPECT_FALSE(embedded.room_area(index("hallway")).has_value());
 }
 
 TEST(KnowledgeBase, LoadsFromADirectory) {

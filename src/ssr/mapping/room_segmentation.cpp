@@ -119,6 +119,20 @@ void RoomSegmentation::compute(const OccupancyGrid& grid, const RoomSegmentation
     }
   }
 
+  // Sizes, and which rooms reach unknown space: a neighbour neither free nor occupied (the padding
+  // is neither, and vertical_ is 0 exactly at occupied cells).
+  cell_area_ = grid.resolution() * grid.resolution();
+  cells_.assign(static_cast<std::size_t>(rooms_), 0);
+  open_.assign(static_cast<std::size_t>(rooms_), 0);
+  for (const std::size_t c : queue_) {
+    const auto k = static_cast<std::size_t>(room_[c]);
+    ++cells_[k];
+    for (const auto s : steps) {
+      const std::size_t n = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + s);
+      if (!free_[n] && vertical_[n] != 0) open_[k] = 1;
+    }
+  }
+
   for (std::size_t o = 0; o + pw < cells; ++o) {
     const int a = room_[o];
     if (a < 0) continue;

@@ -45,6 +45,11 @@ class RoomSegmentation {
   /// The room of the nearest cell (Chebyshev rings, nearest first, then by Euclidean distance
   /// within a ring) that has one, within `radius` cells: where an object lies on an occupied cell.
   int room_near(const CellIndex& c, int radius) const;
+  /// Floor area of room k [m²]: its cells times the cell area.
+  double area(int k) const { return static_cast<double>(cells_[static_cast<std::size_t>(k)]) * cell_area_; }
+  /// Whether room k touches unknown space (a 4-neighbour of one of its cells is unknown or outside
+  /// the grid): its area so far is only a lower bound of the room's.
+  bool open(int k) const { return open_[static_cast<std::size_t>(k)] != 0; }
   /// Pairs (a, b), a < b, of rooms whose cells touch (4-neighbours), sorted.
   const std::vector<std::pair<int, int>>& adjacent() const { return adjacent_; }
 
@@ -66,6 +71,9 @@ class RoomSegmentation {
   std::vector<int> room_;
   std::vector<std::uint32_t> queue_;
   std::vector<std::pair<int, int>> adjacent_;
+  std::vector<std::size_t> cells_;   ///< by room
+  std::vector<std::uint8_t> open_;   ///< by room
+  double cell_area_ = 0;
 };
 
 }  // namespace ssr::mapping

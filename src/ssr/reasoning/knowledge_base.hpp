@@ -19,6 +19,12 @@
 
 namespace ssr::reasoning {
 
+/// Typical floor area of a room type (key `areas`): a small and a large room of the type [m²].
+struct RoomArea {
+  double small = 0;
+  double large = 0;
+};
+
 struct ObjectCategory {
   std::string name;                    ///< canonical lower_snake_case, e.g. "tv_monitor"
   std::vector<double> room_probability;  ///< P(room | object), indexed like KnowledgeBase::rooms(); sums to 1
@@ -76,6 +82,9 @@ class KnowledgeBase {
   /// (0, 1], 0 when not listed. Indexed like rooms().
   double room_adjacency(std::size_t a, std::size_t b) const { return adjacency_[a * rooms_.size() + b]; }
 
+  /// Typical floor area of room type `r` (key `areas`); none for a type the files give no area.
+  const std::optional<RoomArea>& room_area(std::size_t r) const { return areas_[r]; }
+
   /// Longest object name or intent phrase, in words (bounds the parser's phrase search).
   std::size_t max_phrase_words() const { return max_phrase_words_; }
   /// Every normalized object name (categories, synonyms, plurals), for "did you mean" suggestions.
@@ -96,6 +105,7 @@ class KnowledgeBase {
   std::unordered_set<std::string> meaningless_;                 ///< normalized labels
   std::unordered_set<std::string> modifiers_;                   ///< normalized single words
   std::vector<double> adjacency_;                               ///< dense rooms x rooms
+  std::vector<std::optional<RoomArea>> areas_;                  ///< by room type
   std::vector<double> coupling_;                                ///< dense n x n
   std::unordered_map<std::size_t, std::vector<std::pair<std::size_t, double>>> look_alikes_;  ///< by target
   std::size_t max_phrase_words_ = 1;

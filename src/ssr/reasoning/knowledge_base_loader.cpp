@@ -22,7 +22,9 @@ namespace {
 
 const std::set<std::string> kTopLevelKeys = {"about",   "rooms",       "objects",   "coupling",
                                              "intents", "meaningless", "confusable", "modifiers",
-                                             "adjacency"};
+                                             "adjacency", "areas"};
+// A room larger than a hectare is a typo, not a room type.
+constexpr double kMaxRoomArea = 10000.0;
 const std::set<std::string> kObjectKeys = {"rooms", "synonyms", "plurals", "note"};
 
 struct Located {
@@ -96,6 +98,8 @@ class KnowledgeBaseLoader {
     for (const auto& c : confusable_) load_confusable(c);
     kb_.adjacency_.assign(kb_.rooms_.size() * kb_.rooms_.size(), 0.0);
     for (const auto& a : adjacency_) load_adjacency(a);
+    kb_.areas_.assign(kb_.rooms_.size(), std::nullopt);
+    for (const auto& a : areas_) load_areas(a);
     if (kb_.rooms_.empty()) throw Error("knowledge base: no room types defined (key `rooms`)");
     if (kb_.categories_.empty()) throw Error("knowledge base: no object categories defined (key `objects`)");
     kb_.version_ = fnv1a_hex(files);
@@ -121,6 +125,7 @@ class KnowledgeBaseLoader {
       if (key == "confusable") confusable_.push_back({f.name, kv.second});
       if (key == "modifiers") modifiers_.push_back({f.name, kv.second});
       if (key == "adjacency") adjacency_.push_back({f.name, kv.second});
+      if (key == "areas") areas_.push_back({f.name, kv.second});
     }
     if (!has_about) throw Error(f.name + ": missing `about:` (say how this knowledge was made)");
   }
@@ -355,6 +360,32 @@ class KnowledgeBaseLoader {
     });
   }
 
+  // Typical floor areas: room type -> [small, large] in m², 0 < small < large.
+  void load_areas(const Located& l) {
+    if (!l.node.IsMap()) fail(l.file, l.node, "areas: expected a mapping room_type -> [small, large] (m²)");
+    for (const auto& kv : l.node) {
+      const std::string name = scalar(l.file, kv.first, "areas");
+      const auto it = std::find(kb_.rooms_.begin(), kb_.rooms_.end(), name);
+      if (it == kb_.rooms_.end())
+        fail(l.file, kv.first, "areas: unknown room type \"" + name + "\"" + did_you_mean(name, kb_.rooms_));
+      auto& area = kb_.areas_[static_cast<std::size_t>(it - kb_.rooms_.begin())];
+      if (area) fail(l.file, kv.first, "areas." + name + ": listed twice");
+      const YAML::Node& v = kv.second;
+      if (!v.IsSequence() || v.size() != 2 || !v[0].IsScalar() || !v[1].IsScalar())
+        fail(l.file, v, "areas." + name + ": expected [small, large] in m²");
+      RoomArea a;
+      try {
+        a.small = v[0].as<double>();
+        a.large = v[1].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(l.file, v, "areas." + name + ": expected two numbers [small, large] in m²");
+      }
+      if (!(a.small > 0 && a.large > a.small && std::isfinite(a.large) && a.large <= kMaxRoomArea))
+        fail(l.file, v, "areas." + name + ": need 0 < small < large <= 10000 m²");
+      area = a;
+    }
+  }
+
   // Words that describe an object without changing what it is ("red", "wooden"): a label made of
   // them and a known name reads as that name. A modifier may not be a name itself.
   void load_modifiers(const Located& l) {
@@ -381,7 +412,7 @@ class KnowledgeBaseLoader {
   std::vector<std::string> names() const { return kb_.category_names(); }
 
   KnowledgeBase kb_;
-  std::vector<Located> rooms_, objects_, coupling_, intents_, meaningless_, confusable_, modifiers_, adjacency_;
+  std::vector<Located> rooms_, objects_, coupling_, intents_, meaningless_, confusable_, modifiers_, adjacency_, areas_;
   std::set<std::string> explicit_;
 };
 

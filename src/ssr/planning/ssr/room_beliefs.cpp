@@ -27,6 +27,22 @@ void normalise(std::vector<double>& p) {
   for (double& v : p) v /= sum;
 }
 
+// The area of a room type without a typical area: any room from 1 to 100 m² (10th and 90th
+// percentile), so broad that no area rules such a type out.
+constexpr reasoning::RoomArea kAnyRoomArea{1.0, 100.0};
+// The standard normal's 90th percentile: a guide's small and large room are ±this from the median.
+constexpr double kSizeQuantileZ = 1.2815515655446004;
+
+/// The density of ln(area) (a closed room) or P(ln A >= ln area) (an open one) under a log-normal
+/// whose 10th and 90th percentiles are a's small and large room.
+double area_likelihood_of(double log_area, bool open, const reasoning::RoomArea& a) {
+  const double mu = 0.5 * (std::log(a.small) + std::log(a.large));
+  const double sigma = (std::log(a.large) - std::log(a.small)) / (2 * kSizeQuantileZ);
+  const double z = (log_area - mu) / sigma;
+  if (open) return 0.5 * std::erfc(z / std::sqrt(2.0));
+  return std::exp(-0.5 * z * z) / (sigma * std::sqrt(2 * M_PI));
+}
+
 }  // namespace
 
 RoomModel::RoomModel(std::shared_ptr<const reasoning::KnowledgeBase> kb, const std::string& target,
@@ -83,6 +99,20 @@ std::vector<double> RoomModel::next_door(const std::vector<double>& e) const {
   }
   for (std::size_t r = 0; r < n; ++r) d[r] = options_.same_room_share * e[r] + (1 - options_.same_room_share) * d[r];
   return d;
+}
+
+std::vector<double> RoomModel::area_likelihood(double area, bool open) const {
+  const std::size_t n = room_count();
+  std::vector<double> l(n, 1.0);
+  if (!(area > 0)) return l;
+  const double x = std::log(area);
+  const double any = area_likelihood_of(x, open, kAnyRoomArea);
+  for (std::size_t r = 0; r < n; ++r) {
+    const auto& typical = kb_->room_area(r);
+    const double own = typical ? area_likelihood_of(x, open, *typical) : any;
+    l[r] = (1 - kRoomAreaSmoothing) * own + kRoomAreaSmoothing * any;
+  }
+  return l;
 }
 
 double RoomModel::match(const std::vector<double>& belief) const {
@@ -190,12 +220,20 @@ void RoomBeliefs::apply_rooms(const SemanticIndex& cloud, const mapping::Subregi
     auto& mine = labels[static_cast<std::size_t>(k)];
     add_distinct(mine, p.label);
   }
-  // b_k: the room's own evidence, else the mean of its labelled neighbours' next door, else none.
+  // b_k: the room's own evidence, else the mean of its labelled neighbours' next door, else none;
+  // each weighed by the room's area with room_areas.
   const std::size_t n = model_->room_count();
-  std::vector<std::vector<double>> belief(count), next_door(count);
+  std::vector<std::vector<double>> belief(count), next_door(count), area(count);
+  auto weigh_by_area = [&](std::size_t k, std::vector<double>& b) {
+    if (area[k].empty()) return;
+    for (std::size_t r = 0; r < n; ++r) b[r] *= area[k][r];
+    normalise(b);
+  };
   for (std::size_t k = 0; k < count; ++k) {
+    if (options.room_areas) area[k] = model_->area_likelihood(rooms_.area(static_cast<int>(k)), rooms_.open(static_cast<int>(k)));
     if (labels[k].empty()) continue;
     belief[k] = model_->evidence(labels[k]);
+    weigh_by_area(k, belief[k]);
     next_door[k] = model_->next_door(belief[k]);
   }
   std::vector<std::vector<double>> prior(count);
@@ -209,8 +247,15 @@ void RoomBeliefs::apply_rooms(const SemanticIndex& cloud, const mapping::Subregi
     }
   }
   for (std::size_t k = 0; k < count; ++k) {
-    if (!belief[k].empty() || prior[k].empty()) continue;
-    belief[k] = prior[k];
+    if (!belief[k].empty()) continue;
+    if (!prior[k].empty()) {
+      belief[k] = prior[k];
+    } else if (!area[k].empty()) {
+      belief[k].assign(n, 1.0);
+    } else {
+      continue;
+    }
+    weigh_by_area(k, belief[k]);
     normalise(belief[k]);
   }
   // b_R: the mix over a lattice of every other cell, by region.

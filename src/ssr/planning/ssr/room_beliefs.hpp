@@ -26,6 +26,14 @@
 // R's cells, weighted by cell count. An object seen in one corner of a room so names all of it,
 // and a region that straddles a wall mixes its two rooms instead of multiplying their labels.
 // Regions with no lattice cell in such a room keep the belief above.
+//
+// With room_areas (and segment_rooms) every room's belief is also weighed by its floor area, from
+// the knowledge base's typical areas (key `areas`: a small and a large room of a type, read as the
+// 10th and 90th percentile of a log-normal): a room closed on every side by walls and obstacles
+// weighs by the density of its area, a room that still reaches unknown space by the probability
+// that the type is at least that large. Types without an area, and a share kRoomAreaSmoothing of
+// every type, take a log-normal from 1 to 100 m², so a segmentation's mistake never vetoes a type.
+// A room with neither labels nor labelled neighbours now believes its area alone.
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -53,7 +61,12 @@ struct RoomBeliefOptions {
   mapping::RoomSegmentationOptions segmentation;
   double object_reach = 0.5;       ///< an object on an occupied cell belongs to the room within this [m]
   double min_confidence = 0.0;     ///< a point whose detection is less confident than this is no evidence
+  bool room_areas = false;         ///< with segment_rooms: a room's floor area is evidence of its type
 };
+
+/// The share of the broad area model (1 to 100 m²) mixed into every type's (room_areas): a merged or
+/// split segment is common on a partial map (docs/planner.md §12.6).
+inline constexpr double kRoomAreaSmoothing = 0.1;
 
 /// The knowledge base's room facts for one target.
 class RoomModel {
@@ -71,6 +84,9 @@ class RoomModel {
   std::vector<double> evidence(const std::vector<std::string>& labels) const;
   /// D(e): the room types next to a region whose evidence is `e`.
   std::vector<double> next_door(const std::vector<double>& e) const;
+  /// L(r): how likely a room of `area` m² is of type r (room_areas). `open`: the room reaches unknown
+  /// space, so its true area is at least `area`. All ones for an area that is not positive.
+  std::vector<double> area_likelihood(double area, bool open) const;
   /// m = Σ b(r) P(r | target) / max P(r | target).
   double match(const std::vector<double>& belief) const;
   /// Whether a point is room evidence: a label with room facts, detected at least min_confidence.
