@@ -169,16 +169,21 @@ TEST(RoomBeliefs, TrueRoomsGiveTheMixOfTypesAtAGridOfPointsAndIgnoreObjects) {
 }
 
 // room_segments: a 6.1 x 3 m room (cells x 0-60) and a 1.8 m one (x 62-79) behind a 0.8 m doorway
-// in the wall at x = 61. Region (0, 0) (x 0-39) lies in the first room, region (1, 0) (x 40-79)
-// straddles the wall: its 0.2 m lattice has 11 columns (x 40, 42, ..., 60) in the first room and 9
-// (62, ..., 78) in the second, 15 rows each.
-TEST(RoomBeliefs, RoomSegmentsNameAWholeRoomAndMixTheRoomsARegionStraddles) {
+// in the wall at x = 61, both closed by walls. Region (0, 0) (x 0-39) lies in the first room,
+// region (1, 0) (x 40-79) straddles the wall: its 0.2 m lattice has 11 columns (x 40, 42, ..., 60)
+// in the first room and 9 (62, ..., 78) in the second, 15 rows each.
+mapping::OccupancyGrid two_rooms() {
   mapping::OccupancyGrid grid;
   for (int y = -1; y <= 30; ++y)
     for (int x = -1; x <= 80; ++x) {
       const bool wall = x < 0 || y < 0 || x == 80 || y == 30 || (x == 61 && (y < 11 || y > 18));
       grid.set_cell({x, y}, wall ? mapping::CellState::kOccupied : mapping::CellState::kFree);
     }
+  return grid;
+}
+
+TEST(RoomBeliefs, RoomSegmentsNameAWholeRoomAndMixTheRoomsARegionStraddles) {
+  const mapping::OccupancyGrid grid = two_rooms();
   RoomBeliefOptions o;
   o.segment_rooms = true;
   RoomModel m(tiny(), "sink");  // P(r | sink) = (0, .5, .5): m = b(bathroom) + b(kitchen)
@@ -237,14 +242,9 @@ TEST(RoomModel, AreaLikelihoodIsALogNormalOfTheTypicalAreasMixedWithABroadOne) {
 }
 
 TEST(RoomBeliefs, AClosedRoomWithoutLabelsBelievesItsArea) {
-  // Two rooms closed by walls, the wall at x = 6.1 m with a doorway: 18.3 m² on the left, 5.4 m²
-  // on the right (one of them also holds the doorway's 8 cells, 0.08 m²). Nothing is seen in them.
-  mapping::OccupancyGrid grid;
-  for (int y = -1; y <= 30; ++y)
-    for (int x = -1; x <= 80; ++x) {
-      const bool wall = x < 0 || y < 0 || x == 80 || y == 30 || (x == 61 && (y < 11 || y > 18));
-      grid.set_cell({x, y}, wall ? mapping::CellState::kOccupied : mapping::CellState::kFree);
-    }
+  // The two rooms of two_rooms(): 18.3 m² on the left, 5.4 m² on the right (one of them also holds
+  // the doorway's 8 cells, 0.08 m²). Nothing is seen in them.
+  const mapping::OccupancyGrid grid = two_rooms();
   RoomBeliefOptions o;
   o.segment_rooms = true;
   o.room_areas = true;
@@ -260,8 +260,8 @@ TEST(RoomBeliefs, AClosedRoomWithoutLabelsBelievesItsArea) {
   // bathroom 0.03374, bedroom 0.68451, kitchen 0.20983; 5.4 m² gives 0.59006, 0.07666, 0.20936.
   EXPECT_NEAR(bath_share(18.3), 0.03374 / (0.03374 + 0.68451 + 0.20983), 1e-4);
   EXPECT_NEAR(bath_share(5.4), 0.59006 / (0.59006 + 0.07666 + 0.20936), 1e-4);
-  // Region (0, 0) lies in the left room; region (1, 0) holds 11 lattice columns of it and 9 of
-  // the right room. ±0.08 m² of doorway moves a share by less than 1e-3.
+  // Region (0, 0) lies in the left room, region (1, 0) is 11/20 of it and 9/20 of the right room.
+  // ±0.08 m² of doorway moves a share by less than 1e-3.
   EXPECT_NEAR(beliefs.match_of({0, 0}), bath_share(18.3), 1e-3);
   EXPECT_NEAR(beliefs.match_of({1, 0}), (11 * bath_share(18.3) + 9 * bath_share(5.4)) / 20, 1e-3);
   // Without room_areas an unlabelled map says nothing: the uniform belief.

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// The `kb` backend's commonsense knowledge (data/knowledge/*.yaml): room types and which open onto
-// which, P(room | object) for every object category, object-object functional coupling, look-alikes
-// a detector confuses with a category, names for parsing (synonyms, plurals, multi-word names),
-// modifiers, intent phrases and labels with no navigational meaning.
+// The `kb` backend's commonsense knowledge (data/knowledge/*.yaml): room types, which open onto
+// which and their typical areas, P(room | object) for every object category, object-object
+// functional coupling, look-alikes a detector confuses with a category, names for parsing
+// (synonyms, plurals, multi-word names), modifiers, intent phrases and labels with no navigational
+// meaning.
 // Loading validates everything and throws ssr::Error "file:line: field: problem"; a loaded
 // KnowledgeBase is immutable and safe to share between threads.
 #include <cstddef>
