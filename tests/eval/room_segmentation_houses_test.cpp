@@ -1,14 +1,21 @@
 // SPDX-License-Identifier: Apache-2.0
 // The room segmentation (mapping/room_segmentation.hpp) on generated houses mapped completely:
 // most floor cells lie in a segment whose majority is their own room, more of them than in the
-// planner's 4 m sub-regions. The truth (room polygons) is read by the test only.
+// planner's 4 m sub-regions; and what names a segment's room (docs/planner.md §12.9): every object
+// in it, through the knowledge base's P(room | object), does; its floor area hardly does. The truth
+// (room polygons, object categories) is read by the test only.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <algorithm>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "ssr/mapping/room_segmentation.hpp"
+#include "ssr/planning/ssr/room_beliefs.hpp"
+#include "ssr/reasoning/knowledge_base.hpp"
 #include "ssr/sim/house_generator.hpp"
 #include "ssr/sim/scene_geometry.hpp"
 
@@ -83,6 +90,43 @@ TEST(RoomSegmentationHouses, SegmentsHoldOneRoomMoreOftenThanTheSubregionGrid) {
   ASSERT_GT(segments.cells, 10000);
   EXPECT_GT(segments.share(), 0.8) << "grid " << grid_4m.share();
   EXPECT_GT(segments.share(), grid_4m.share() + 0.05);
+}
+
+// Of the segments whose majority room is a type the knowledge base knows, the share whose most
+// likely type (uniform prior) is that room's, from the area alone and from every object inside.
+TEST(RoomSegmentationHouses, ObjectsNameASegmentsRoomAndItsAreaHardlyDoes) {
+  const auto kb = reasoning::KnowledgeBase::embedded();
+  // A target no generated house holds, so that no object's label is left out of the evidence.
+  const planning::ssr_planner::RoomModel model(kb, "fire_extinguisher");
+  int segments = 0, by_area = 0, by_objects = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const sim::Scene scene = sim::generate_house(seed);
+    const MappedHouse m = map_completely(scene);
+    mapping::RoomSegmentation rooms;
+    rooms.compute(m.grid);
+    std::map<int, std::map<int, int>> votes;
+    for (const auto& [cell, room] : m.room_of_cell)
+      if (const int k = rooms.room_of({cell.first, cell.second}); k >= 0) ++votes[k][room];
+    std::map<int, std::vector<std::string>> labels;
+    for (const auto& object : scene.objects) {
+      const int k = rooms.room_near(m.grid.to_index({object.center.x, object.center.y}), 5);
+      if (k >= 0) labels[k].push_back(object.category);
+    }
+    for (const auto& [k, rooms_in_segment] : votes) {
+      const auto majority = std::max_element(rooms_in_segment.begin(), rooms_in_segment.end(),
+                                             [](const auto& a, const auto& b) { return a.second < b.second; });
+      const auto type = model.room_index(scene.rooms[static_cast<std::size_t>(majority->first)].type);
+      if (!type) continue;
+      ++segments;
+      auto top = [](const std::vector<double>& p) { return static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin()); };
+      by_area += top(model.area_likelihood(rooms.area(k), rooms.open(k))) == *type ? 1 : 0;
+      by_objects += top(model.evidence(labels[k])) == *type ? 1 : 0;
+    }
+  }
+  ASSERT_GT(segments, 50);
+  const double area_share = static_cast<double>(by_area) / segments, object_share = static_cast<double>(by_objects) / segments;
+  EXPECT_GT(object_share, 0.5) << "area " << area_share;
+  EXPECT_LT(area_share, 0.2) << "objects " << object_share;
 }
 
 }  // namespace
