@@ -8,17 +8,31 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <system_error>
 
 #include "ssr/core/clock.hpp"
 #include "ssr/core/error.hpp"
 #include "ssr/core/file_io.hpp"
 #include "ssr/reasoning/cache_file.hpp"
 
+namespace {
+
+// This process's cache file (the pid keeps parallel fuzzers apart), removed when it exits.
+struct ScratchFile {
+  std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("ssr_fuzz_cache_" + std::to_string(::getpid()) + ".jsonl");
+  ~ScratchFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+};
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace std::chrono_literals;
-  static const std::filesystem::path path =
-      std::filesystem::temp_directory_path() /
-      ("ssr_fuzz_cache_" + std::to_string(::getpid()) + ".jsonl");
+  static const ScratchFile scratch;
+  const std::filesystem::path& path = scratch.path;
   ssr::write_file_atomic(path, std::string(reinterpret_cast<const char*>(data), size));
   ssr::FakeClock clock;
   try {
