@@ -150,10 +150,9 @@ DepthImage DepthCamera::capture(const RayCaster& caster, const Pose2& pose) {
 
   const double c = std::cos(pose.yaw);
   const double s = std::sin(pose.yaw);
-  rays_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    rays_[i] = Ray{image.origin, rotate_yaw(pitched_dirs_[i], c, s), options_.max_range};
-  caster.cast_batch(rays_, hits_);
+  dirs_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) dirs_[i] = rotate_yaw(pitched_dirs_[i], c, s);
+  caster.cast_batch(image.origin, dirs_, options_.max_range, hits_);
   for (std::size_t i = 0; i < n; ++i) {
     if (hits_[i].instance == kNoHit) continue;
     double range = hits_[i].distance;
@@ -162,7 +161,7 @@ DepthImage DepthCamera::capture(const RayCaster& caster, const Pose2& pose) {
     if (options_.range_noise_stddev > 0.0) {
       range += rng_.normal(0.0, options_.range_noise_stddev);
       if (range < options_.min_range || range > options_.max_range) continue;
-      point = image.origin + rays_[i].unit_dir * range;
+      point = image.origin + dirs_[i] * range;
     }
     image.depth[i] = static_cast<float>(range * axial_[i]);
     image.instance[i] = hits_[i].instance;

@@ -83,7 +83,7 @@ class DepthCamera {
   double fy_ = 0.0;
   std::vector<Vec3> pitched_dirs_;  ///< per pixel centre, robot frame before yaw
   std::vector<double> axial_;       ///< per pixel: cosine of the angle to the optical axis
-  std::vector<Ray> rays_;
+  std::vector<Vec3> dirs_;          ///< reused: this frame's world directions
   std::vector<RayHit> hits_;
 };
 

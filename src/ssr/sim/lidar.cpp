@@ -130,10 +130,9 @@ PointCloud Lidar::scan(const RayCaster& caster, const Pose2& pose) {
   ++scans_;
   const double c = std::cos(heading);
   const double s = std::sin(heading);
-  rays_.resize(sensor_dirs_.size());
-  for (std::size_t i = 0; i < sensor_dirs_.size(); ++i)
-    rays_[cast_slot_[i]] = Ray{o, rotate_yaw(sensor_dirs_[i], c, s), options_.max_range};
-  caster.cast_batch(rays_, hits_);
+  dirs_.resize(sensor_dirs_.size());
+  for (std::size_t i = 0; i < sensor_dirs_.size(); ++i) dirs_[cast_slot_[i]] = rotate_yaw(sensor_dirs_[i], c, s);
+  caster.cast_batch(o, dirs_, options_.max_range, hits_);
 
   // Row-major order, so the noise draws and the point order do not depend on the cast order.
   PointCloud points;
@@ -148,7 +147,7 @@ PointCloud Lidar::scan(const RayCaster& caster, const Pose2& pose) {
     if (options_.range_noise_stddev > 0.0) {
       range += rng_.normal(0.0, options_.range_noise_stddev);
       if (range < options_.min_range || range > options_.max_range) continue;
-      points.push_back(o + rays_[cast_slot_[i]].unit_dir * range);
+      points.push_back(o + dirs_[cast_slot_[i]] * range);
     } else {
       points.push_back(hit.point);
     }

@@ -63,10 +63,10 @@ class Lidar {
   std::uint64_t scans_ = 0;
   double column_spacing_ = 0.0;  ///< radians
   std::vector<Vec3> sensor_dirs_;
-  // Where ray i of sensor_dirs_ sits in rays_/hits_: cast in 4 x 4 tiles, not row by row
+  // Where ray i of sensor_dirs_ sits in dirs_/hits_: cast in 4 x 4 tiles, not row by row
   // (tiled_cast_slots), which is faster; the points still come out in row-major order.
   std::vector<std::uint32_t> cast_slot_;
-  std::vector<Ray> rays_;  // reused buffers
+  std::vector<Vec3> dirs_;  // reused buffers: this scan's world directions, in cast order
   std::vector<RayHit> hits_;
 };
 

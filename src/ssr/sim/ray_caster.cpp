@@ -110,6 +110,34 @@ struct RayCaster::Impl {
     const double t = rh.ray.tfar;
     return RayHit{t, origin + dir * t, triangle_instance[rh.hit.primID]};
   }
+
+  // Casts rays 0..count-1, ray i being ray_at(i), in streams of kStreamSize (rtcIntersect1M).
+  // A functor rather than a span: rays that share an origin need no array of Rays, whose reads
+  // were the largest cost of a batch outside Embree.
+  template <typename RayAt>
+  void cast_stream(std::size_t count, const RayAt& ray_at, std::vector<RayHit>& hits) const {
+    hits.assign(count, RayHit{});
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    std::array<RTCRayHit, kStreamSize> stream;
+    for (std::size_t start = 0; start < count; start += kStreamSize) {
+      const std::size_t n = std::min(kStreamSize, count - start);
+      for (std::size_t i = 0; i < n; ++i) {
+        decltype(auto) r = ray_at(start + i);
+        if (!is_finite(r.origin) || !is_unit(r.unit_dir)) {
+          throw Error("RayCaster::cast_batch: ray " + std::to_string(start + i) +
+                      ": origin must be finite and direction a unit vector");
+        }
+        fill_ray(stream[i], r.origin, r.unit_dir, std::max(r.max_range, 0.0));
+      }
+      rtcIntersect1M(scene, &context, stream.data(), static_cast<unsigned>(n), sizeof(RTCRayHit));
+      for (std::size_t i = 0; i < n; ++i) {
+        decltype(auto) r = ray_at(start + i);
+        if (r.max_range > 0.0) hits[start + i] = to_hit(stream[i], r.origin, r.unit_dir);
+      }
+    }
+  }
 };
 
 // Walls, floor and ceiling quads and object boxes of a box scene.
@@ -214,36 +242,12 @@ std::optional<RayHit> RayCaster::cast(const Vec3& origin, const Vec3& unit_dir,
 }
 
 void RayCaster::cast_batch(std::span<const Ray> rays, std::vector<RayHit>& hits) const {
-  hits.assign(rays.size(), RayHit{});
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  std::array<RTCRayHit, kStreamSize> stream;
-  for (std::size_t start = 0; start < rays.size(); start += kStreamSize) {
-    const std::size_t n = std::min(kStreamSize, rays.size() - start);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Ray& r = rays[start + i];
-      if (!is_finite(r.origin) || !is_unit(r.unit_dir)) {
-        throw Error("RayCaster::cast_batch: ray " + std::to_string(start + i) +
-                    ": origin must be finite and direction a unit vector");
-      }
-      fill_ray(stream[i], r.origin, r.unit_dir, std::max(r.max_range, 0.0));
-    }
-    rtcIntersect1M(impl_->scene, &context, stream.data(), static_cast<unsigned>(n),
-                   sizeof(RTCRayHit));
-    for (std::size_t i = 0; i < n; ++i) {
-      const Ray& r = rays[start + i];
-      if (r.max_range > 0.0) hits[start + i] = impl_->to_hit(stream[i], r.origin, r.unit_dir);
-    }
-  }
+  impl_->cast_stream(rays.size(), [&](std::size_t i) -> const Ray& { return rays[i]; }, hits);
 }
 
 void RayCaster::cast_batch(const Vec3& origin, std::span<const Vec3> unit_dirs, double max_range,
                            std::vector<RayHit>& hits) const {
-  std::vector<Ray> rays;
-  rays.reserve(unit_dirs.size());
-  for (const Vec3& d : unit_dirs) rays.push_back(Ray{origin, d, max_range});
-  cast_batch(rays, hits);
+  impl_->cast_stream(unit_dirs.size(), [&](std::size_t i) { return Ray{origin, unit_dirs[i], max_range}; }, hits);
 }
 
 std::size_t RayCaster::triangle_count() const { return impl_->triangle_instance.size(); }

@@ -67,7 +67,8 @@ class RayCaster {
   /// Casts `rays` in packets; hits.size() becomes rays.size(), misses have instance == kNoHit
   /// (distance 0). Same results as calling cast() per ray. Thread-safe (const).
   void cast_batch(std::span<const Ray> rays, std::vector<RayHit>& hits) const;
-  /// Convenience: many directions from one origin.
+  /// Many directions from one origin (every sensor's case): the hits of the overload above, without
+  /// an array of Rays to fill and read.
   void cast_batch(const Vec3& origin, std::span<const Vec3> unit_dirs, double max_range,
                   std::vector<RayHit>& hits) const;
 
