@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -285,12 +286,15 @@ TEST(SsrViewpoints, CameraCoverageModesChooseWhichKnownCellsCount) {
 
 // S_cov's cells as the rule reads (viewpoints.hpp): every ray stepped with SegmentWalk from v,
 // unknown cells up to unknown_depth into unknown space, known cells the camera has not covered as
-// the mode says, a ray stopping after an occupied cell. Sorted, distinct.
+// the mode says, a ray stopping after an occupied cell. Sorted, distinct. With `heading`, only the
+// rays within fov_deg / 2 of it.
 std::vector<std::uint64_t> stepped_coverage(const OccupancyGrid& grid, const CameraCoverage* camera,
-                                            const ViewpointParams& p, const Vec2& v) {
+                                            const ViewpointParams& p, const Vec2& v,
+                                            std::optional<double> heading = std::nullopt) {
   std::set<std::uint64_t> cells;
   for (int k = 0; k < p.rays; ++k) {
     const double a = 2.0 * M_PI * k / p.rays;
+    if (heading && std::abs(wrap_angle(a - *heading)) > 0.5 * p.fov_deg * M_PI / 180.0 + 1e-12) continue;
     double unknown_start = -1.0;
     for (mapping::SegmentWalk w(v, v + Vec2{std::cos(a), std::sin(a)} * p.sensor_range, grid.resolution());;) {
       const CellIndex c{w.x, w.y};
@@ -350,6 +354,35 @@ TEST(SsrViewpoints, CellCentresCountWhatSteppingEveryRayCounts) {
     }
   }
   EXPECT_EQ(compared, 6 * 3 * 25);
+}
+
+TEST(SsrViewpoints, ANarrowCameraListsTheBestSectorsCellsInKeyOrder) {
+  // The best sector's cells are put in order by counting passes over the window around the
+  // viewpoint, not by std::sort: still ascending pack_cell keys (negative coordinates, large
+  // unsigned values, after the others) where the window spans 0 on either axis or lies far from it.
+  Rng rng(23);
+  int compared = 0;
+  for (const CellIndex origin : {CellIndex{0, 0}, CellIndex{700000, -900000}, CellIndex{-3, 40}}) {
+    OccupancyGrid grid;
+    for (int y = -60; y <= 60; ++y) {
+      for (int x = -60; x <= 60; ++x) {
+        const double u = rng.uniform();
+        if (u < 0.75) grid.set_cell({origin.x + x, origin.y + y}, u < 0.68 ? CellState::kFree : CellState::kOccupied);
+      }
+    }
+    ViewpointParams p;
+    p.fov_deg = 79.0;
+    p.camera_mode = CameraCoverageMode::kOff;
+    const ViewpointEvaluator evaluator(p, grid.resolution());
+    for (int i = 0; i < 40; ++i) {
+      Vec2 v = grid.to_world({origin.x + rng.range(-50, 50), origin.y + rng.range(-50, 50)});
+      if (i % 4 == 3) v += Vec2{0.013, -0.027};  // off a cell centre: rays stepped, not precomputed
+      const Viewpoint vp = evaluator.evaluate(grid, nullptr, SemanticIndex(), v);
+      ASSERT_EQ(vp.unknown_cells, stepped_coverage(grid, nullptr, p, v, vp.heading)) << "viewpoint " << i;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 3 * 40);
 }
 
 }  // namespace

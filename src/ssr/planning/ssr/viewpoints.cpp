@@ -197,6 +197,35 @@ void sort_unique(std::vector<std::uint64_t>& v) {
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
+// Sorts `keys`, distinct cells inside `window`, into pack_cell order (unsigned x, then unsigned y)
+// by two stable counting passes, by row and then by column: O(n + window side). std::sort of the
+// best sector's keys took about a quarter of a narrow camera's evaluation (viewpoint_bench Camera79).
+void sort_window_keys(std::vector<std::uint64_t>& keys, const Window& window) {
+  const int side = 2 * window.half + 1;
+  // A coordinate's place among the window's `side` values in unsigned order: where the window
+  // spans 0, the negative coordinates (large unsigned values) come after the non-negative ones.
+  struct Rank {
+    int lo, side, shift;
+    int operator()(int x) const {
+      const int r = x - lo + shift;
+      return r >= side ? r - side : r;
+    }
+  };
+  auto rank_from = [side](int lo) { return Rank{lo, side, lo < 0 && lo + side > 0 ? lo + side : 0}; };
+  const Rank rank_x = rank_from(window.centre.x - window.half), rank_y = rank_from(window.centre.y - window.half);
+  thread_local std::vector<std::uint64_t> sorted_by_y;
+  thread_local std::vector<std::uint32_t> start;
+  auto pass = [&](const std::vector<std::uint64_t>& from, std::vector<std::uint64_t>& to, auto&& rank) {
+    start.assign(static_cast<std::size_t>(side) + 1, 0);
+    for (const auto key : from) ++start[static_cast<std::size_t>(rank(unpack_cell(key))) + 1];
+    for (std::size_t r = 1; r < start.size(); ++r) start[r] += start[r - 1];
+    for (const auto key : from) to[start[static_cast<std::size_t>(rank(unpack_cell(key)))]++] = key;
+  };
+  sorted_by_y.resize(keys.size());
+  pass(keys, sorted_by_y, [&](const CellIndex& c) { return rank_y(c.y); });
+  pass(sorted_by_y, keys, [&](const CellIndex& c) { return rank_x(c.x); });
+}
+
 bool all_around(const ViewpointParams& p) { return p.fov_deg >= 360.0; }
 
 // Whether ray k points within fov / 2 of `heading`.
@@ -210,7 +239,7 @@ bool in_sector(int k, double heading, const ViewpointParams& p) {
 // sector; `fresh(i)` dedups key i within one heading (it is reset by `next_heading()`).
 template <typename Fresh, typename Next>
 std::pair<double, std::vector<std::uint64_t>> best_sector(const RayCells& rays, const std::vector<std::vector<int>>& sector_rays,
-                                                          Fresh&& fresh, Next&& next_heading) {
+                                                          const Window& window, Fresh&& fresh, Next&& next_heading) {
   int best = -1;
   int best_count = -1;
   for (int h = 0; h < kViewHeadings; ++h) {
@@ -230,7 +259,7 @@ std::pair<double, std::vector<std::uint64_t>> best_sector(const RayCells& rays, 
       if (fresh(i)) cells.push_back(rays.keys[i]);
     }
   }
-  std::sort(cells.begin(), cells.end());
+  sort_window_keys(cells, window);
   return {2.0 * M_PI * best / kViewHeadings, std::move(cells)};
 }
 
@@ -336,14 +365,17 @@ Viewpoint ViewpointEvaluator::evaluate(const mapping::OccupancyGrid& grid, const
   auto covered = [&](const CellIndex& c) __attribute__((always_inline)) { return camera == nullptr || camera->covered(c); };
   // Sampled viewpoints are cell centres; anything else is walked ray by ray.
   const bool centred = grid.to_world(vc) == v && mapping::CentredWalks::usable(vc);
-  cast_coverage_rays(v, ray_reach_, centred ? walks_.get() : nullptr, Window{vc, window_half_}, RawLayers{view, camera}, params_,
+  const Window window{vc, window_half_};
+  cast_coverage_rays(v, ray_reach_, centred ? walks_.get() : nullptr, window, RawLayers{view, camera}, params_,
                      resolution_, state, covered, rays);
   if (all_around(params_)) {
+    // An upper bound (a cell counted by several rays is listed once): one allocation, not ~8 while growing.
+    out.unknown_cells.reserve(rays.end.back());
     for (std::uint32_t i = 0; i < rays.end.back(); ++i) {
       if (fresh(i)) out.unknown_cells.push_back(rays.keys[i]);
     }
   } else {
-    auto [heading, cells] = best_sector(rays, sector_rays_, fresh, [&] { scratch_for(window_half_); });
+    auto [heading, cells] = best_sector(rays, sector_rays_, window, fresh, [&] { scratch_for(window_half_); });
     out.heading = heading;
     out.unknown_cells = std::move(cells);
   }
