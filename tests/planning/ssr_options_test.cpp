@@ -265,6 +265,8 @@ TEST(SsrOptions, RoomLookaheadKeysAreValidated) {
   EXPECT_NE(load_error("semantic_trust_spread: 1.5").find("semantic_trust_spread must be in [0, 1]"), std::string::npos);
   EXPECT_NE(load_error("room_same_share: -0.1").find("room_same_share must be in [0, 1]"), std::string::npos);
   EXPECT_NE(load_error("room_label_smoothing: 0").find("room_label_smoothing must be in"), std::string::npos);
+  EXPECT_NE(load_error("room_areas: true").find("room_areas needs room_segments: true"), std::string::npos);
+  EXPECT_EQ(load_error("room_areas: true\nroom_segments: true"), "");
 }
 
 TEST(SsrOptions, WithoutSemanticsIsTheTareAblation) {

@@ -129,6 +129,8 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.in_range("room_door_half_width", room_door_half_width, 0.05, 5.0);
   c.in_range("room_min_core_area", room_min_core_area, 0.0, 100.0);
   c.in_range("room_min_confidence", room_min_confidence, 0.0, 1.0);
+  // The areas are those of the map's rooms: without the segmentation the key would do nothing.
+  if (c.ok && room_areas && !room_segments) c.fail("room_areas needs room_segments: true");
   c.in_range("semantic_trust_spread", semantic_trust_spread, 0.0, 1.0);
   c.at_least("coverage_cells", coverage_cells, 1);
   if (c.ok && coverage_cells > 64) c.fail("coverage_cells must be <= 64, got " + std::to_string(coverage_cells));
