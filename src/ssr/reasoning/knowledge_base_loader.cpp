@@ -175,6 +175,14 @@ class KnowledgeBaseLoader {
     }
   }
 
+  // The index of room type `name`; else fails at `node` with `unknown` and a "did you mean".
+  std::size_t room_index(const std::string& file, const YAML::Node& node, const std::string& name,
+                         const std::string& unknown) const {
+    const auto it = std::find(kb_.rooms_.begin(), kb_.rooms_.end(), name);
+    if (it == kb_.rooms_.end()) fail(file, node, unknown + did_you_mean(name, kb_.rooms_));
+    return static_cast<std::size_t>(it - kb_.rooms_.begin());
+  }
+
   std::vector<double> read_distribution(const std::string& file, const YAML::Node& node, const std::string& field,
                                         const YAML::Node& parent) {
     if (!node) fail(file, parent, field + ": missing (P(room | object) over room types)");
@@ -183,9 +191,7 @@ class KnowledgeBaseLoader {
     double sum = 0;
     for (const auto& kv : node) {
       const std::string room = scalar(file, kv.first, field);
-      const auto it = std::find(kb_.rooms_.begin(), kb_.rooms_.end(), room);
-      if (it == kb_.rooms_.end())
-        fail(file, kv.first, field + "." + room + ": unknown room type" + did_you_mean(room, kb_.rooms_));
+      const std::size_t r = room_index(file, kv.first, room, field + "." + room + ": unknown room type");
       double v = 0;
       try {
         v = kv.second.as<double>();
@@ -194,7 +200,7 @@ class KnowledgeBaseLoader {
       }
       if (!std::isfinite(v) || v < 0 || v > 1)
         fail(file, kv.second, field + "." + room + ": probability must be in [0, 1], got " + kv.second.Scalar());
-      p[static_cast<std::size_t>(it - kb_.rooms_.begin())] = v;
+      p[r] = v;
       sum += v;
     }
     if (std::abs(sum - 1.0) > KnowledgeBase::kSumTolerance) {
@@ -353,10 +359,7 @@ class KnowledgeBaseLoader {
     const PairFacts facts{"adjacency", "room", "(0, 1]", [](double v) { return std::isfinite(v) && v > 0 && v <= 1; },
                           true};
     load_pairs(l, facts, kb_.rooms_.size(), kb_.adjacency_, [&](const YAML::Node& node, const std::string& name) {
-      const auto it = std::find(kb_.rooms_.begin(), kb_.rooms_.end(), name);
-      if (it == kb_.rooms_.end())
-        fail(l.file, node, "adjacency: unknown room type \"" + name + "\"" + did_you_mean(name, kb_.rooms_));
-      return static_cast<std::size_t>(it - kb_.rooms_.begin());
+      return room_index(l.file, node, name, "adjacency: unknown room type \"" + name + "\"");
     });
   }
 
@@ -365,10 +368,7 @@ class KnowledgeBaseLoader {
     if (!l.node.IsMap()) fail(l.file, l.node, "areas: expected a mapping room_type -> [small, large] (m²)");
     for (const auto& kv : l.node) {
       const std::string name = scalar(l.file, kv.first, "areas");
-      const auto it = std::find(kb_.rooms_.begin(), kb_.rooms_.end(), name);
-      if (it == kb_.rooms_.end())
-        fail(l.file, kv.first, "areas: unknown room type \"" + name + "\"" + did_you_mean(name, kb_.rooms_));
-      auto& area = kb_.areas_[static_cast<std::size_t>(it - kb_.rooms_.begin())];
+      auto& area = kb_.areas_[room_index(l.file, kv.first, name, "areas: unknown room type \"" + name + "\"")];
       if (area) fail(l.file, kv.first, "areas." + name + ": listed twice");
       const YAML::Node& v = kv.second;
       if (!v.IsSequence() || v.size() != 2 || !v[0].IsScalar() || !v[1].IsScalar())
