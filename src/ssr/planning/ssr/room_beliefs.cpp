@@ -247,14 +247,8 @@ void RoomBeliefs::apply_rooms(const SemanticIndex& cloud, const mapping::Subregi
     }
   }
   for (std::size_t k = 0; k < count; ++k) {
-    if (!belief[k].empty()) continue;
-    if (!prior[k].empty()) {
-      belief[k] = prior[k];
-    } else if (!area[k].empty()) {
-      belief[k].assign(n, 1.0);
-    } else {
-      continue;
-    }
+    if (!belief[k].empty() || (prior[k].empty() && area[k].empty())) continue;
+    belief[k] = prior[k].empty() ? std::vector<double>(n, 1.0) : prior[k];
     weigh_by_area(k, belief[k]);
     normalise(belief[k]);
   }
