@@ -8,6 +8,7 @@
 #include "ssr/planning/ssr/region_planner.hpp"
 #include "ssr/planning/ssr/regions.hpp"
 #include "ssr/planning/ssr/semantic_index.hpp"
+#include "ssr/planning/ssr/dynamic_lambdas.hpp"
 #include "ssr/planning/ssr/viewpoints.hpp"
 
 namespace ssr::planning::ssr_planner {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "ssr/core/error.hpp"
+#include "ssr/planning/ssr/dynamic_lambdas.hpp"
 #include "ssr/planning/ssr/format_point.hpp"
 #include "ssr/planning/ssr/path_costs.hpp"
 #include "ssr/reasoning/knowledge_base.hpp"
