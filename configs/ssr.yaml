@@ -72,6 +72,8 @@ viewpoint_lookahead: false   # viewpoint semantic term = its coverage term x the
 room_label_smoothing: 0.02   # ε in the room evidence Π (P(room | object) + ε) over the distinct objects seen in a region
 room_same_share: 0.5         # s: share of a region's room evidence that continues into the region next to it
 room_adjacency_floor: 0.05   # weight of two room types the knowledge base does not list as opening onto each other
+room_counted_layout: false   # next door and where nothing is known: rooms and connections counted in 50 annotated homes (data/knowledge/layouts.yaml), not the adjacency facts and a uniform belief
+room_layout_pseudo_count: 0.5  # k: connections and rooms added to every type's count (room_counted_layout)
 room_segments: false         # seen space takes the room beliefs of the map's rooms, split at doorways, instead of its 4 m region's
 room_door_half_width: 0.5    # passages narrower than twice this (m) separate rooms (room_segments)
 room_min_core_area: 0.05     # a room's core, its cells farther than room_door_half_width from obstacles, is at least this (m²)

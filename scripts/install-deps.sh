@@ -18,6 +18,8 @@ packages=(
   libspdlog-dev libfmt-dev libcurl4-openssl-dev libcpp-httplib-dev libcairo2-dev
   libnanoflann-dev libtbb-dev libtinygltf-dev zlib1g-dev libboost-graph-dev libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-pybind11 python3-numpy python3-pytest
+  # scripts/count-room-layouts.py reads YAML.
+  python3-yaml
   # The wheel (scripts/build-wheel.sh) with Debian's own tooling, and the venvs that test it.
   python3-build python3-setuptools python3-wheel python3-venv
   # ROS 1 (ros/, docs/ros.md): roscpp, message headers, generators, rosbag, the master and rospy

@@ -99,6 +99,11 @@ add_test(NAME scripts.variance_decomposition
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/variance_decomposition_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.variance_decomposition PROPERTIES LABELS python TIMEOUT 60)
 
+# scripts/count-room-layouts.py, which wrote data/knowledge/layouts.yaml from DomestiGraph's homes.
+add_test(NAME scripts.count_room_layouts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/count_room_layouts_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.count_room_layouts PROPERTIES LABELS python TIMEOUT 60)
+
 # Real-scan formats: a Habitat dataset written by an independent Python script (stdlib + numpy)
 # evaluated end to end (docs/real-scans.md). Label python: it needs /usr/bin/python3 with numpy.
 if(SSR_BUILD_SIM)

@@ -128,3 +128,7 @@ situational:
   - {section: value_map, key: frame_pixels, situation: "a miss from close to a candidate that should fill more than truncation_share of the frame (value_map's references miss none so close)", test: TargetEvidence.AMissOfACandidateThatShouldFillTheFrameCountsLess}
   - {section: value_map, key: truncation_share, situation: "a miss from close to a candidate that should fill more than truncation_share of the frame (value_map's references miss none so close)", test: TargetEvidence.AMissOfACandidateThatShouldFillTheFrameCountsLess}
   - {section: ssr_paper, key: goal_look_around, situation: "an exploration goal reached (ssr_paper re-picks its goal every cycle, commit_to_goal false, and reaches none on the references)", test: LookAroundEpisode.SsrTurnsInPlaceAtTheGoalsItReachesOnlyWithGoalLookAround}
+  - {section: ssr, key: room_counted_layout, situation: "only with room_lookahead or viewpoint_lookahead: true", test: RoomModel.ACountedLayoutGivesTheNeighboursAndPriorOfTheCountedHomes}
+  - {section: ssr_paper, key: room_counted_layout, situation: "only with room_lookahead or viewpoint_lookahead: true", test: RoomModel.ACountedLayoutGivesTheNeighboursAndPriorOfTheCountedHomes}
+  - {section: ssr, key: room_layout_pseudo_count, situation: "only with room_counted_layout: true", test: RoomModel.ACountedLayoutGivesTheNeighboursAndPriorOfTheCountedHomes}
+  - {section: ssr_paper, key: room_layout_pseudo_count, situation: "only with room_counted_layout: true", test: RoomModel.ACountedLayoutGivesTheNeighboursAndPriorOfTheCountedHomes}

@@ -2,7 +2,8 @@
 // Room beliefs, the look-ahead value and the trust rule (room_beliefs.hpp), by hand on a tiny
 // knowledge base: rooms (bedroom, bathroom, kitchen), bedroom-bathroom adjacent, ε = 0.02,
 // s = 0.5, a0 = 0.05; typical areas bathroom [2, 8] m², bedroom [9, 36] m², kitchen none; a bed's
-// size.
+// size; counted homes: 3 bedrooms, 2 bathrooms, no kitchen, 2 bedroom-bathroom connections and one
+// between two bedrooms.
 #include "ssr/planning/ssr/room_beliefs.hpp"
 
 #include <gtest/gtest.h>
@@ -28,6 +29,10 @@ meaningless: [wall]
 areas: {bathroom: [2, 8], bedroom: [9, 36]}
 sizes:
   bed: {length: [1.9, 2.1], width: [1.0, 1.8], height: [0.5, 0.6], source: test}
+counted_rooms: {bedroom: 3, bathroom: 2}
+counted_connections:
+  - [bedroom, bathroom, 2]
+  - [bedroom, bedroom, 1]
 )";
 
 std::shared_ptr<const reasoning::KnowledgeBase> tiny() {
@@ -93,6 +98,47 @@ TEST(RoomModel, SmoothingShareAndAdjacencyFloorAreItsOptions) {
   o = {};
   o.adjacency_floor = 0.2;  // Â bedroom row (.2, 1.2, .2)/1.6: D(bedroom)(bathroom) = .5·1.2/1.6
   EXPECT_NEAR(RoomModel(tiny(), "toilet", o).next_door({1, 0, 0})[kBath], 0.5 * 1.2 / 1.6, 1e-12);
+}
+
+// With room_counted_layout, Â is the share of each type among the rooms a room connects to, k = 0.5
+// added to every count (a bedroom-bedroom connection has a bedroom at both ends): bedroom row
+// (2 + .5, 2 + .5, 0 + .5) / 5.5, bathroom row (2.5, .5, .5) / 3.5; the prior (3.5, 2.5, .5) / 6.5.
+TEST(RoomModel, ACountedLayoutGivesTheNeighboursAndPriorOfTheCountedHomes) {
+  RoomBeliefOptions o;
+  o.counted_layout = true;
+  RoomModel m(tiny(), "toilet", o);
+  const auto d = m.next_door({1, 0, 0});  // .5·(1, 0, 0) + .5·Â(bedroom)
+  EXPECT_NEAR(d[kBed], 0.5 + 0.5 * 2.5 / 5.5, 1e-12);
+  EXPECT_NEAR(d[kBath], 0.5 * 2.5 / 5.5, 1e-12);
+  EXPECT_NEAR(d[kKitchen], 0.5 * 0.5 / 5.5, 1e-12);
+  EXPECT_NEAR(m.next_door({0, 1, 0})[kBed], 0.5 * 2.5 / 3.5, 1e-12);
+  EXPECT_NEAR(m.next_door({0, 0, 1})[kBath], 0.5 / 3, 1e-12);  // no kitchen counted: uniform row
+  ASSERT_EQ(m.prior().size(), 3u);
+  EXPECT_NEAR(m.prior()[kBed], 3.5 / 6.5, 1e-12);
+  EXPECT_NEAR(m.prior()[kBath], 2.5 / 6.5, 1e-12);
+  // A region nobody knows anything about has the prior: P(bathroom) = 2.5 / 6.5 for a toilet.
+  RoomBeliefs beliefs(m);
+  EXPECT_NEAR(beliefs.default_match(), 2.5 / 6.5, 1e-12);
+  EXPECT_NEAR(beliefs.of({5, 5}).belief[kKitchen], 0.5 / 6.5, 1e-12);
+  // k is its option (room_layout_pseudo_count): bedroom row (4, 4, 2) / 10 with k = 2.
+  o.layout_pseudo_count = 2;
+  EXPECT_NEAR(RoomModel(tiny(), "toilet", o).next_door({1, 0, 0})[kBath], 0.5 * 0.4, 1e-12);
+  // Without the counted layout the prior is uniform and Â the adjacency facts'.
+  EXPECT_NEAR(RoomModel(tiny(), "toilet").prior()[kBed], 1.0 / 3, 1e-12);
+}
+
+TEST(RoomModel, ACountedLayoutNeedsCountedConnections) {
+  const auto kb = std::make_shared<const reasoning::KnowledgeBase>(reasoning::KnowledgeBase::from_files(
+      {{"k.yaml", "about: test\nrooms: {bedroom: b}\nobjects:\n  bed: {rooms: {bedroom: 1.0}}\n"}}));
+  RoomBeliefOptions o;
+  o.counted_layout = true;
+  try {
+    RoomModel(kb, "bed", o);
+    FAIL() << "accepted a knowledge base without counted_connections";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("room_counted_layout needs the knowledge base's counted_connections"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(RoomModel, MatchIsTheBeliefWeightedTargetRoomShareOverItsBest) {

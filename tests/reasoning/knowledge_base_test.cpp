@@ -228,6 +228,45 @@ TEST(KnowledgeBase, TypicalFurnitureSizes) {
             embedded.object_size(*embedded.category_index("bed"))->length.small);
 }
 
+TEST(KnowledgeBase, RoomsAndConnectionsCountedInHomes) {
+  const std::string objects = "about: t\nobjects:\n  bed: {rooms: {bedroom: 1}}\n";
+  const std::string counts = "counted_rooms: {bedroom: 146.5, kitchen: 0}\ncounted_connections:\n  - [bedroom, kitchen, 4.83]\n"
+                             "  - [bedroom, bedroom, 6.5]\n";
+  const auto kb = KnowledgeBase::from_files({{"rooms.yaml", kRooms}, {"objects.yaml", objects + counts}});
+  EXPECT_EQ(kb.counted_rooms(0), 146.5);
+  EXPECT_EQ(kb.counted_rooms(1), 0.0);
+  EXPECT_EQ(kb.counted_connections(0, 1), 4.83);
+  EXPECT_EQ(kb.counted_connections(1, 0), 4.83);  // [a, b] is [b, a]
+  EXPECT_EQ(kb.counted_connections(0, 0), 6.5);   // two bedrooms may connect
+  EXPECT_EQ(kb.counted_connections(1, 1), 0.0);
+  auto error = [&](const std::string& yaml) { return load_error(objects + yaml); };
+  EXPECT_THAT(error("counted_rooms: {bedrom: 3}\n"), HasSubstr("counted_rooms: unknown room type \"bedrom\" (did you mean bedroom?)"));
+  EXPECT_THAT(error("counted_rooms: {bedroom: -1}\n"), HasSubstr("counted_rooms.bedroom: must be a finite count >= 0, got -1"));
+  EXPECT_THAT(error("counted_rooms: {bedroom: .nan}\n"), HasSubstr("counted_rooms.bedroom: must be a finite count"));
+  EXPECT_THAT(error("counted_rooms: {bedroom: many}\n"), HasSubstr("counted_rooms.bedroom: expected a number"));
+  EXPECT_THAT(error("counted_rooms: [bedroom]\n"), HasSubstr("counted_rooms: expected a mapping"));
+  EXPECT_THAT(error("counted_connections:\n  - [bedroom, kitchen, 0]\n"), HasSubstr("counted_connections: bedroom-kitchen: value must be in (0, inf)"));
+  EXPECT_THAT(error("counted_connections:\n  - [bedroom, kitchen, 1]\n  - [kitchen, bedroom, 2]\n"), HasSubstr("listed twice"));
+  EXPECT_THAT(error("counted_connections:\n  - [bedroom, kichen, 1]\n"), HasSubstr("counted_connections: unknown room type \"kichen\""));
+  EXPECT_THAT(error("counted_roms: {bedroom: 1}\n"), HasSubstr("unknown key `counted_roms` (did you mean counted_rooms?)"));
+  // Two files may not both count one room type.
+  try {
+    KnowledgeBase::from_files({{"rooms.yaml", kRooms}, {"objects.yaml", objects + "counted_rooms: {bedroom: 1}\n"},
+                               {"more.yaml", "about: t\ncounted_rooms: {bedroom: 2}\n"}});
+    ADD_FAILURE() << "accepted bedroom counted twice";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("more.yaml:2: counted_rooms.bedroom: listed twice"));
+  }
+  // The embedded knowledge base counts the 50 homes of data/knowledge/layouts.yaml.
+  const auto& embedded = *KnowledgeBase::embedded();
+  const auto room = [&](const char* type) {
+    return static_cast<std::size_t>(std::find(embedded.rooms().begin(), embedded.rooms().end(), type) - embedded.rooms().begin());
+  };
+  EXPECT_EQ(embedded.counted_rooms(room("bedroom")), 146.5);
+  EXPECT_EQ(embedded.counted_connections(room("hallway"), room("bedroom")), 119.83);
+  EXPECT_EQ(embedded.counted_rooms(room("nursery")), 0.0);
+}
+
 TEST(KnowledgeBase, LoadsFromADirectory) {
   const auto dir = test_support::scratch_dir("kb_dir_test");
   std::ofstream(dir / "a_rooms.yaml") << kRooms;

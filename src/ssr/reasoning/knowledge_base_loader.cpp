@@ -22,7 +22,8 @@ namespace {
 
 const std::set<std::string> kTopLevelKeys = {"about",   "rooms",       "objects",   "coupling",
                                              "intents", "meaningless", "confusable", "modifiers",
-                                             "adjacency", "areas", "sizes"};
+                                             "adjacency", "areas", "sizes", "counted_rooms",
+                                             "counted_connections"};
 // A room larger than a hectare is a typo, not a room type.
 constexpr double kMaxRoomArea = 10000.0;
 // A piece of furniture longer than this is a typo in centimetres, not a size in metres.
@@ -105,6 +106,10 @@ class KnowledgeBaseLoader {
     for (const auto& a : areas_) load_areas(a);
     kb_.sizes_.assign(kb_.categories_.size(), std::nullopt);
     for (const auto& z : sizes_) load_sizes(z);
+    kb_.counted_rooms_.assign(kb_.rooms_.size(), 0.0);
+    for (const auto& c : counted_rooms_) load_counted_rooms(c);
+    kb_.counted_connections_.assign(kb_.rooms_.size() * kb_.rooms_.size(), 0.0);
+    for (const auto& c : counted_connections_) load_counted_connections(c);
     if (kb_.rooms_.empty()) throw Error("knowledge base: no room types defined (key `rooms`)");
     if (kb_.categories_.empty()) throw Error("knowledge base: no object categories defined (key `objects`)");
     kb_.version_ = fnv1a_hex(files);
@@ -132,6 +137,8 @@ class KnowledgeBaseLoader {
       if (key == "adjacency") adjacency_.push_back({f.name, kv.second});
       if (key == "areas") areas_.push_back({f.name, kv.second});
       if (key == "sizes") sizes_.push_back({f.name, kv.second});
+      if (key == "counted_rooms") counted_rooms_.push_back({f.name, kv.second});
+      if (key == "counted_connections") counted_connections_.push_back({f.name, kv.second});
     }
     if (!has_about) throw Error(f.name + ": missing `about:` (say how this knowledge was made)");
   }
@@ -369,6 +376,34 @@ class KnowledgeBaseLoader {
     });
   }
 
+  // Rooms of each type counted in annotated homes: room type -> a count >= 0.
+  void load_counted_rooms(const Located& l) {
+    if (!l.node.IsMap()) fail(l.file, l.node, "counted_rooms: expected a mapping room_type -> count");
+    for (const auto& kv : l.node) {
+      const std::string name = scalar(l.file, kv.first, "counted_rooms");
+      const std::size_t r = room_index(l.file, kv.first, name, "counted_rooms: unknown room type \"" + name + "\"");
+      if (!counted_rooms_listed_.insert(r).second) fail(l.file, kv.first, "counted_rooms." + name + ": listed twice");
+      double count = 0;
+      try {
+        count = kv.second.as<double>();
+      } catch (const YAML::Exception&) {
+        fail(l.file, kv.second, "counted_rooms." + name + ": expected a number");
+      }
+      if (!std::isfinite(count) || count < 0)
+        fail(l.file, kv.second, "counted_rooms." + name + ": must be a finite count >= 0, got " + kv.second.Scalar());
+      kb_.counted_rooms_[r] = count;
+    }
+  }
+
+  // Connections counted between rooms of two types in annotated homes (a type may connect to its own).
+  void load_counted_connections(const Located& l) {
+    const PairFacts facts{"counted_connections", "room", "(0, inf)", [](double v) { return std::isfinite(v) && v > 0; },
+                          true};
+    load_pairs(l, facts, kb_.rooms_.size(), kb_.counted_connections_, [&](const YAML::Node& node, const std::string& name) {
+      return room_index(l.file, node, name, "counted_connections: unknown room type \"" + name + "\"");
+    });
+  }
+
   // Typical floor areas: room type -> [small, large] in m², 0 < small < large.
   void load_areas(const Located& l) {
     if (!l.node.IsMap()) fail(l.file, l.node, "areas: expected a mapping room_type -> [small, large] (m²)");
@@ -464,7 +499,9 @@ class KnowledgeBaseLoader {
 
   KnowledgeBase kb_;
   std::vector<Located> rooms_, objects_, coupling_, intents_, meaningless_, confusable_, modifiers_, adjacency_, areas_,
+      counted_rooms_, counted_connections_,
       sizes_;
+  std::set<std::size_t> counted_rooms_listed_;  ///< room types `counted_rooms` has given a count
   std::set<std::string> explicit_;
 };
 

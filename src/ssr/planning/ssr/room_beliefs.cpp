@@ -64,12 +64,39 @@ RoomModel::RoomModel(std::shared_ptr<const reasoning::KnowledgeBase> kb, const s
   target_ = *t;
   target_rooms_ = kb_->categories()[target_].room_probability;
   const std::size_t n = target_rooms_.size();
+  prior_.assign(n, 1.0 / static_cast<double>(n));
   adjacency_.assign(n * n, 0.0);
+  if (options_.counted_layout) {
+    use_counted_layout();
+    return;
+  }
   for (std::size_t a = 0; a < n; ++a) {
     double row = 0;
     for (std::size_t b = 0; b < n; ++b) row += adjacency_[a * n + b] = kb_->room_adjacency(a, b) + options_.adjacency_floor;
     for (std::size_t b = 0; b < n; ++b) adjacency_[a * n + b] /= row;
   }
+}
+
+void RoomModel::use_counted_layout() {
+  const std::size_t n = room_count();
+  const double k = options_.layout_pseudo_count;
+  double connections = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) connections += kb_->counted_connections(a, b);
+  if (!(connections > 0)) {
+    throw Error("room model: room_counted_layout needs the knowledge base's counted_connections "
+                "(data/knowledge/layouts.yaml); this one has none");
+  }
+  // Â(a, b): of the rooms a room of type a connects to, the share of type b; a connection between
+  // two rooms of one type has that type at both ends.
+  for (std::size_t a = 0; a < n; ++a) {
+    double row = 0;
+    for (std::size_t b = 0; b < n; ++b)
+      row += adjacency_[a * n + b] = kb_->counted_connections(a, b) * (a == b ? 2 : 1) + k;
+    for (std::size_t b = 0; b < n; ++b) adjacency_[a * n + b] /= row;
+  }
+  for (std::size_t r = 0; r < n; ++r) prior_[r] = kb_->counted_rooms(r) + k;
+  normalise(prior_);
 }
 
 const std::vector<double>* RoomModel::label_rooms(const std::string& label) const {
@@ -342,14 +369,12 @@ RegionRoomBelief RoomBeliefs::of(const mapping::RegionIndex& r) const {
   const auto it = beliefs_.find(r);
   if (it != beliefs_.end()) return it->second;
   RegionRoomBelief b;
-  b.belief.assign(model_->room_count(), 1.0 / static_cast<double>(model_->room_count()));
+  b.belief = model_->prior();
   b.match = default_match();
   return b;
 }
 
-RoomBeliefs::RoomBeliefs(const RoomModel& model)
-    : model_(&model),
-      default_match_(model.match(std::vector<double>(model.room_count(), 1.0 / static_cast<double>(model.room_count())))) {}
+RoomBeliefs::RoomBeliefs(const RoomModel& model) : model_(&model), default_match_(model.match(model.prior())) {}
 
 double RoomBeliefs::match_of(const mapping::RegionIndex& r) const {
   if (truth_ && regions_) return true_belief(r).match;

@@ -69,6 +69,11 @@ struct RoomBeliefOptions {
   double label_smoothing = 0.02;   ///< ε: an object seen in a room it rarely stands in does not veto that room
   double same_room_share = 0.5;    ///< s: share of a neighbour's evidence that continues into the next region
   double adjacency_floor = 0.05;   ///< a0: weight of two room types the knowledge base does not list as adjacent
+  /// Next door and where nothing is known, the rooms and connections counted in annotated homes
+  /// (knowledge base keys counted_rooms, counted_connections) instead of the adjacency facts and a
+  /// uniform belief.
+  bool counted_layout = false;
+  double layout_pseudo_count = 0.5;  ///< k: connections (and rooms) added to every type's count
   bool segment_rooms = false;      ///< seen space takes the beliefs of rooms split at doorways
   mapping::RoomSegmentationOptions segmentation;
   double object_reach = 0.5;       ///< an object on an occupied cell belongs to the room within this [m]
@@ -103,6 +108,9 @@ class RoomModel {
   std::vector<double> shape_evidence(const mapping::ObstacleBlob& blob) const;
   /// D(e): the room types next to a region whose evidence is `e`.
   std::vector<double> next_door(const std::vector<double>& e) const;
+  /// The belief of space nothing is known about: uniform, or with counted_layout each type's
+  /// share of the rooms counted, (n_r + k) / Σ (n_q + k).
+  const std::vector<double>& prior() const { return prior_; }
   /// L(r): how likely a room of `area` m² is of type r (room_areas). `open`: the room reaches unknown
   /// space, so its true area is at least `area`. All ones for an area that is not positive.
   std::vector<double> area_likelihood(double area, bool open) const;
@@ -115,11 +123,14 @@ class RoomModel {
   const RoomBeliefOptions& options() const { return options_; }
 
  private:
+  void use_counted_layout();  ///< Â and the prior from the counted rooms and connections
+
   std::shared_ptr<const reasoning::KnowledgeBase> kb_;
   RoomBeliefOptions options_;
   std::size_t target_ = 0;
   std::vector<double> target_rooms_;
   std::vector<double> adjacency_;  ///< Â, rows normalised, dense rooms x rooms
+  std::vector<double> prior_;      ///< prior()
   FurnitureClassifier furniture_;
   mutable std::unordered_map<std::string, std::optional<std::size_t>> label_category_;
 };
@@ -135,7 +146,7 @@ struct RegionRoomBelief {
 using RoomTruth = std::function<std::string(const Vec2&)>;
 
 /// Room beliefs of every region that holds or borders a semantic point; other regions have the
-/// uniform belief (default_match()).
+/// model's prior() (default_match()).
 class RoomBeliefs {
  public:
   explicit RoomBeliefs(const RoomModel& model);

@@ -126,6 +126,7 @@ bool SsrOptions::is_valid(std::string* error) const {
   c.in_range("room_label_smoothing", room_label_smoothing, 1e-6, 1.0);
   c.in_range("room_same_share", room_same_share, 0.0, 1.0);
   c.in_range("room_adjacency_floor", room_adjacency_floor, 1e-6, 1.0);
+  c.in_range("room_layout_pseudo_count", room_layout_pseudo_count, 1e-6, 100.0);
   c.in_range("room_door_half_width", room_door_half_width, 0.05, 5.0);
   c.in_range("room_min_core_area", room_min_core_area, 0.0, 100.0);
   c.in_range("room_min_confidence", room_min_confidence, 0.0, 1.0);
@@ -219,6 +220,8 @@ SsrOptions SsrOptions::from_yaml(const YAML::Node& node, const std::string& sour
     r.get("room_label_smoothing", o.room_label_smoothing);
     r.get("room_same_share", o.room_same_share);
     r.get("room_adjacency_floor", o.room_adjacency_floor);
+    r.get("room_counted_layout", o.room_counted_layout);
+    r.get("room_layout_pseudo_count", o.room_layout_pseudo_count);
     r.get("room_segments", o.room_segments);
     r.get("room_door_half_width", o.room_door_half_width);
     r.get("room_min_core_area", o.room_min_core_area);
@@ -263,6 +266,7 @@ SsrOptions SsrOptions::paper() {
   o.room_segments = false;
   o.room_areas = false;
   o.room_furniture = false;
+  o.room_counted_layout = false;
   o.semantic_trust_spread = 0.0;
   o.semantic_gain = false;
   o.region_evidence = false;

@@ -106,6 +106,10 @@ struct SsrOptions {
   double room_label_smoothing = 0.02;   ///< ε of the room evidence product
   double room_same_share = 0.5;         ///< s: share of a region's evidence that continues next door
   double room_adjacency_floor = 0.05;   ///< a0: weight of room types the knowledge base does not list as adjacent
+  /// Next door and where nothing is known, the rooms and connections counted in annotated homes
+  /// (data/knowledge/layouts.yaml) instead of the adjacency facts and a uniform belief.
+  bool room_counted_layout = false;
+  double room_layout_pseudo_count = 0.5;  ///< k: connections and rooms added to every type's count
   /// Seen space takes the beliefs of the map's rooms split at doorways (room_segmentation.hpp).
   bool room_segments = false;
   double room_door_half_width = 0.5;    ///< passages narrower than twice this separate rooms [m]

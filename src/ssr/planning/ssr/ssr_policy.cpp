@@ -115,6 +115,8 @@ void SsrPolicy::reset(const Goal& goal) {
     rb.label_smoothing = options_.room_label_smoothing;
     rb.same_room_share = options_.room_same_share;
     rb.adjacency_floor = options_.room_adjacency_floor;
+    rb.counted_layout = options_.room_counted_layout;
+    rb.layout_pseudo_count = options_.room_layout_pseudo_count;
     rb.segment_rooms = options_.room_segments;
     rb.segmentation.door_half_width = options_.room_door_half_width;
     rb.segmentation.min_core_area = options_.room_min_core_area;
