@@ -28,6 +28,8 @@ void setup(CLI::App& root) {
                 "(reads ground truth); not a deployable planner");
     std::printf("%-*s  %s\n", static_cast<int>(width), "room_oracle_seen",
                 "EVALUATION ONLY: room_oracle told the true room type only where its own map has seen");
+    std::printf("%-*s  %s\n", static_cast<int>(width), "room_oracle_seen_next_door",
+                "EVALUATION ONLY: room_oracle_seen with the layout prior next to the rooms it has seen");
   });
 }
 

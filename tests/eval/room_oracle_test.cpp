@@ -40,6 +40,7 @@ TEST(RoomOracle, SeenTruthAnswersOnlyWhereTheMapHasSeen) {
 TEST(RoomOracle, NamesTheBoundsAndTheirConfig) {
   EXPECT_TRUE(is_room_oracle("room_oracle"));
   EXPECT_TRUE(is_room_oracle("room_oracle_seen"));
+  EXPECT_TRUE(is_room_oracle("room_oracle_seen_next_door"));
   EXPECT_FALSE(is_room_oracle("ssr"));
   EXPECT_EQ(planner_behind("room_oracle_seen"), "ssr");
   EXPECT_EQ(planner_behind("frontier"), "frontier");

@@ -217,6 +217,27 @@ TEST(RoomBeliefs, TrueRoomsGiveTheMixOfTypesAtAGridOfPointsAndIgnoreObjects) {
   EXPECT_FALSE(m.room_index("pantry"));
 }
 
+// room_oracle_seen_next_door: a region with no point in a known room takes D(mix) of its
+// neighbours that have one, as inferred beliefs take D(e). Region (0, 0) is all bedroom, the rest
+// unknown. Region (1, 0): D((1, 0, 0))(bathroom) = .5 · 1.05 / 1.15 (Â bedroom row (.05, 1.05, .05)
+// / 1.15); region (5, 5), no known neighbour: the prior (uniform).
+TEST(RoomBeliefs, TrueRoomsNextDoorGiveTheirNeighboursLayoutPrior) {
+  RoomModel m(tiny(), "toilet");
+  const mapping::SubregionGrid regions(4.0, 8);
+  const Box2 b = regions.bounds({0, 0});
+  auto truth = [&](const Vec2& p) -> std::string { return b.contains(p) ? "bedroom" : ""; };
+  RoomBeliefs next_door(m), plain(m);
+  next_door.use_truth(truth, true);
+  plain.use_truth(truth);
+  const SemanticIndex nothing(std::vector<SemanticPoint>{});
+  for (RoomBeliefs* beliefs : {&next_door, &plain}) beliefs->update(nothing, regions);
+  EXPECT_NEAR(next_door.of({0, 0}).belief[kBed], 1.0, 1e-12);
+  EXPECT_NEAR(next_door.match_of({1, 0}), 0.5 * 1.05 / 1.15, 1e-12);
+  EXPECT_NEAR(next_door.match_of({1, 1}), 0.5 * 1.05 / 1.15, 1e-12);  // a diagonal neighbour too
+  EXPECT_NEAR(next_door.match_of({5, 5}), 1.0 / 3, 1e-12);
+  EXPECT_NEAR(plain.match_of({1, 0}), 1.0 / 3, 1e-12);  // room_oracle_seen: uniform
+}
+
 // room_segments: a 6.1 x 3 m room (cells x 0-60) and a 1.8 m one (x 62-79) behind a 0.8 m doorway
 // in the wall at x = 61, both closed by walls. Region (0, 0) (x 0-39) lies in the first room,
 // region (1, 0) (x 40-79) straddles the wall: its 0.2 m lattice has 11 columns (x 40, 42, ..., 60)

@@ -11,6 +11,9 @@ inline constexpr const char* kRoomOracle = "room_oracle";  ///< knows the room t
 /// The same, told the true room type only at points its own map has seen (free or occupied):
 /// perfect room recognition of observed space, nothing about space not yet seen.
 inline constexpr const char* kRoomOracleSeen = "room_oracle_seen";
+/// The same, and where no seen point is in any room, the room beliefs' next-door prior from the
+/// true types of the neighbouring regions: perfect recognition plus the layout prior.
+inline constexpr const char* kRoomOracleSeenNextDoor = "room_oracle_seen_next_door";
 
 /// `planner` is `base` or a variant of it (`base+key=value...`).
 inline bool is_variant_of(const std::string& planner, const std::string& base) {
@@ -23,6 +26,7 @@ inline std::string bound_kind(const std::string& planner) {
   if (is_variant_of(planner, kOracle)) return "upper bound";
   if (is_variant_of(planner, kRoomOracle)) return "bound: true rooms";
   if (is_variant_of(planner, kRoomOracleSeen)) return "bound: true rooms where seen";
+  if (is_variant_of(planner, kRoomOracleSeenNextDoor)) return "bound: true rooms where seen, layout next door";
   return "";
 }
 

@@ -7,7 +7,9 @@
 
 namespace ssr::eval {
 
-bool is_room_oracle(const std::string& name) { return name == kRoomOracle || name == kRoomOracleSeen; }
+bool is_room_oracle(const std::string& name) {
+  return name == kRoomOracle || name == kRoomOracleSeen || name == kRoomOracleSeenNextDoor;
+}
 
 std::string planner_behind(const std::string& name) { return is_room_oracle(name) ? "ssr" : name; }
 
@@ -37,8 +39,8 @@ std::unique_ptr<planning::Policy> make_room_oracle(const std::string& name, cons
   auto policy = planning::ssr_planner::make_ssr_policy(context);
   auto& ssr = dynamic_cast<planning::ssr_planner::SsrPolicy&>(*policy);
   std::function<const mapping::OccupancyGrid&()> seen;
-  if (name == kRoomOracleSeen) seen = [&ssr]() -> const mapping::OccupancyGrid& { return ssr.grid(); };
-  ssr.set_room_truth(scene_room_truth(truth.scene(), std::move(seen)));
+  if (name != kRoomOracle) seen = [&ssr]() -> const mapping::OccupancyGrid& { return ssr.grid(); };
+  ssr.set_room_truth(scene_room_truth(truth.scene(), std::move(seen)), name == kRoomOracleSeenNextDoor);
   // Guarded like every registered planner (planning::make_policy).
   return std::make_unique<planning::ObservationGuard>(std::move(policy));
 }

@@ -5,7 +5,8 @@
 // scene's true room types instead of those inferred from the objects seen. It measures what the
 // look-ahead could gain if room inference were perfect. Like `oracle` it lives in eval because it
 // reads ground truth; reports label it a bound. `room_oracle_seen` separates what recognising
-// the rooms already observed is worth from knowing those not yet seen.
+// the rooms already observed is worth from knowing those not yet seen; `room_oracle_seen_next_door`
+// adds to it the room beliefs' prior for the rooms next to them (the layout prior).
 #include <functional>
 #include <memory>
 #include <string>
@@ -29,7 +30,8 @@ YAML::Node room_oracle_config(YAML::Node ssr_config);
 /// returns has seen the point's cell (free or occupied), "" elsewhere.
 planning::ssr_planner::RoomTruth scene_room_truth(const sim::Scene& scene,
                                                    std::function<const mapping::OccupancyGrid&()> seen = {});
-/// `name` is kRoomOracle or kRoomOracleSeen. Throws ssr::Error when `context` makes an invalid ssr.
+/// `name` is kRoomOracle, kRoomOracleSeen or kRoomOracleSeenNextDoor. Throws ssr::Error when
+/// `context` makes an invalid ssr.
 std::unique_ptr<planning::Policy> make_room_oracle(const std::string& name, const SceneTruth& truth,
                                                    const planning::PolicyContext& context);
 

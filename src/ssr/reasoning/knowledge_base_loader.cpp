@@ -367,13 +367,17 @@ class KnowledgeBaseLoader {
     }
   }
 
+  // Symmetric [room, room, value] facts of `l` into the dense matrix `out` (rooms x rooms).
+  void load_room_pairs(const Located& l, const PairFacts& facts, std::vector<double>& out) {
+    load_pairs(l, facts, kb_.rooms_.size(), out, [&](const YAML::Node& node, const std::string& name) {
+      return room_index(l.file, node, name, facts.key + ": unknown room type \"" + name + "\"");
+    });
+  }
+
   // Which room types open onto which (a room type may open onto another of its kind).
   void load_adjacency(const Located& l) {
-    const PairFacts facts{"adjacency", "room", "(0, 1]", [](double v) { return std::isfinite(v) && v > 0 && v <= 1; },
-                          true};
-    load_pairs(l, facts, kb_.rooms_.size(), kb_.adjacency_, [&](const YAML::Node& node, const std::string& name) {
-      return room_index(l.file, node, name, "adjacency: unknown room type \"" + name + "\"");
-    });
+    load_room_pairs(l, {"adjacency", "room", "(0, 1]", [](double v) { return std::isfinite(v) && v > 0 && v <= 1; }, true},
+                    kb_.adjacency_);
   }
 
   // Rooms of each type counted in annotated homes: room type -> a count >= 0.
@@ -397,11 +401,8 @@ class KnowledgeBaseLoader {
 
   // Connections counted between rooms of two types in annotated homes (a type may connect to its own).
   void load_counted_connections(const Located& l) {
-    const PairFacts facts{"counted_connections", "room", "(0, inf)", [](double v) { return std::isfinite(v) && v > 0; },
-                          true};
-    load_pairs(l, facts, kb_.rooms_.size(), kb_.counted_connections_, [&](const YAML::Node& node, const std::string& name) {
-      return room_index(l.file, node, name, "counted_connections: unknown room type \"" + name + "\"");
-    });
+    load_room_pairs(l, {"counted_connections", "room", "(0, inf)", [](double v) { return std::isfinite(v) && v > 0; }, true},
+                    kb_.counted_connections_);
   }
 
   // Typical floor areas: room type -> [small, large] in m², 0 < small < large.

@@ -183,23 +183,51 @@ std::optional<std::size_t> RoomModel::room_index(const std::string& type) const 
   return static_cast<std::size_t>(it - rooms.begin());
 }
 
-void RoomBeliefs::use_truth(RoomTruth truth) {
+void RoomBeliefs::use_truth(RoomTruth truth, bool next_door) {
   truth_ = std::move(truth);
+  truth_next_door_ = next_door;
   true_beliefs_.clear();
+  true_counts_.clear();
+}
+
+const std::vector<double>& RoomBeliefs::true_counts(const mapping::RegionIndex& r) const {
+  const auto cached = true_counts_.find(r);
+  if (cached != true_counts_.end()) return cached->second;
+  constexpr int kSide = 5;
+  const Box2 b = regions_->bounds(r);
+  std::vector<double> counts(model_->room_count(), 0.0);
+  for (int i = 0; i < kSide; ++i) {
+    for (int j = 0; j < kSide; ++j) {
+      const Vec2 p{b.min.x + (i + 0.5) / kSide * (b.max.x - b.min.x), b.min.y + (j + 0.5) / kSide * (b.max.y - b.min.y)};
+      if (const auto room = model_->room_index(truth_(p))) counts[*room] += 1;
+    }
+  }
+  return true_counts_.emplace(r, std::move(counts)).first->second;
 }
 
 const RegionRoomBelief& RoomBeliefs::true_belief(const mapping::RegionIndex& r) const {
   const auto cached = true_beliefs_.find(r);
   if (cached != true_beliefs_.end()) return cached->second;
-  constexpr int kSide = 5;
-  const Box2 b = regions_->bounds(r);
   RegionRoomBelief belief;
-  belief.belief.assign(model_->room_count(), 0.0);
-  for (int i = 0; i < kSide; ++i) {
-    for (int j = 0; j < kSide; ++j) {
-      const Vec2 p{b.min.x + (i + 0.5) / kSide * (b.max.x - b.min.x), b.min.y + (j + 0.5) / kSide * (b.max.y - b.min.y)};
-      if (const auto room = model_->room_index(truth_(p))) belief.belief[*room] += 1;
+  belief.belief = true_counts(r);
+  const bool known = std::any_of(belief.belief.begin(), belief.belief.end(), [](double c) { return c > 0; });
+  if (!known && truth_next_door_) {
+    // As update() does with evidence: the mean of D(true mix) over the neighbours with a known type.
+    belief.belief = model_->prior();
+    std::vector<double> prior(model_->room_count(), 0.0);
+    bool any = false;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        std::vector<double> mix = true_counts({r.x + dx, r.y + dy});
+        if (std::none_of(mix.begin(), mix.end(), [](double c) { return c > 0; })) continue;
+        normalise(mix);
+        const auto d = model_->next_door(mix);
+        for (std::size_t q = 0; q < prior.size(); ++q) prior[q] += d[q];
+        any = true;
+      }
     }
+    if (any) belief.belief = prior;
   }
   normalise(belief.belief);
   belief.match = model_->match(belief.belief);
@@ -212,6 +240,7 @@ void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGri
   if (truth_) {  // the truth may depend on what the robot has seen: asked afresh each update
     regions_ = &regions;
     true_beliefs_.clear();
+    true_counts_.clear();
     return;
   }
   // L_R of every region, in a deterministic order, and the log factors of the blobs in it.

@@ -153,8 +153,10 @@ class RoomBeliefs {
 
   /// From now on a region's belief is the mix of the true room types at a 5 x 5 grid of points
   /// inside it (the knowledge base's types only; uniform when none is one), and update() ignores
-  /// the objects. For the bound only: a planner given this reads ground truth.
-  void use_truth(RoomTruth truth);
+  /// the objects. With `next_door`, a region where none is one takes the mean of D(mix) over its
+  /// neighbours that have one, else prior(), as inferred beliefs do. For the bounds only: a
+  /// planner given this reads ground truth.
+  void use_truth(RoomTruth truth, bool next_door = false);
 
   /// Recomputes every belief from the cloud's points (their labels and positions) and, with
   /// segment_rooms and a grid, the map's rooms.
@@ -173,6 +175,8 @@ class RoomBeliefs {
  private:
   /// use_truth(): the belief of region r from the truth, computed once per update().
   const RegionRoomBelief& true_belief(const mapping::RegionIndex& r) const;
+  /// use_truth(): how many of region r's 5 x 5 points lie in each room type, once per update().
+  const std::vector<double>& true_counts(const mapping::RegionIndex& r) const;
   /// segment_rooms: the beliefs of regions with seen cells in rooms that have one.
   void apply_rooms(const SemanticIndex& cloud, const mapping::SubregionGrid& regions, const mapping::OccupancyGrid& grid);
 
@@ -181,8 +185,10 @@ class RoomBeliefs {
   std::unordered_map<mapping::RegionIndex, RegionRoomBelief, mapping::RegionIndexHash> beliefs_;
   mapping::RoomSegmentation rooms_;
   RoomTruth truth_;
+  bool truth_next_door_ = false;  ///< use_truth(next_door)
   const mapping::SubregionGrid* regions_ = nullptr;  ///< use_truth(): the grid of the last update()
   mutable std::unordered_map<mapping::RegionIndex, RegionRoomBelief, mapping::RegionIndexHash> true_beliefs_;
+  mutable std::unordered_map<mapping::RegionIndex, std::vector<double>, mapping::RegionIndexHash> true_counts_;
 };
 
 /// u_R: the share of `bounds`' grid cells that are unknown (cells outside the map are unknown).

@@ -126,7 +126,7 @@ void SsrPolicy::reset(const Goal& goal) {
     if (knowledge_->resolve(goal.category)) {  // else (a goal only an LLM knows) the region search as without
       room_model_ = std::make_unique<RoomModel>(knowledge_, goal.category, rb);
       room_beliefs_ = std::make_unique<RoomBeliefs>(*room_model_);
-      if (room_truth_) room_beliefs_->use_truth(room_truth_);
+      if (room_truth_) room_beliefs_->use_truth(room_truth_, room_truth_next_door_);
     }
   }
   cycle_ = 0;

@@ -73,8 +73,11 @@ class SsrPolicy final : public Policy {
   /// Room beliefs of this episode (room_lookahead); null when off or the target has no room facts.
   const RoomBeliefs* room_beliefs() const { return room_beliefs_.get(); }
   /// From the next reset() on, room beliefs come from `truth` instead of the objects seen
-  /// (RoomBeliefs::use_truth). Ground truth: for eval's `room_oracle` bound only.
-  void set_room_truth(RoomTruth truth) { room_truth_ = std::move(truth); }
+  /// (RoomBeliefs::use_truth, with `next_door` as there). Ground truth: for eval's room bounds only.
+  void set_room_truth(RoomTruth truth, bool next_door = false) {
+    room_truth_ = std::move(truth);
+    room_truth_next_door_ = next_door;
+  }
 
  private:
   Command plan(const Observation& obs);
@@ -121,6 +124,7 @@ class SsrPolicy final : public Policy {
   std::unique_ptr<RoomModel> room_model_;
   std::unique_ptr<RoomBeliefs> room_beliefs_;
   RoomTruth room_truth_;  ///< set_room_truth(); empty for every planner
+  bool room_truth_next_door_ = false;
   int cycle_ = 0;
   Vec2 robot_;                          ///< position of the last observation
   ViewpointEvaluator evaluator_;
