@@ -91,7 +91,7 @@ class KnowledgeBase {
   double room_adjacency(std::size_t a, std::size_t b) const { return adjacency_[a * rooms_.size() + b]; }
 
   /// Rooms of type `r` counted in annotated homes (key `counted_rooms`); 0 when not listed.
-  double counted_rooms(std::size_t r) const { return counted_rooms_[r]; }
+  double counted_rooms(std::size_t r) const { return counted_rooms_[r].value_or(0.0); }
   /// Connections counted between rooms of types `a` and `b` in annotated homes (key
   /// `counted_connections`, symmetric); 0 when not listed.
   double counted_connections(std::size_t a, std::size_t b) const { return counted_connections_[a * rooms_.size() + b]; }
@@ -122,7 +122,7 @@ class KnowledgeBase {
   std::unordered_set<std::string> meaningless_;                 ///< normalized labels
   std::unordered_set<std::string> modifiers_;                   ///< normalized single words
   std::vector<double> adjacency_;                               ///< dense rooms x rooms
-  std::vector<double> counted_rooms_;                           ///< by room type
+  std::vector<std::optional<double>> counted_rooms_;            ///< by room type; none: not listed
   std::vector<double> counted_connections_;                     ///< dense rooms x rooms
   std::vector<std::optional<TypicalRange>> areas_;              ///< by room type
   std::vector<std::optional<ObjectSize>> sizes_;                ///< by category

@@ -106,7 +106,7 @@ class KnowledgeBaseLoader {
     for (const auto& a : areas_) load_areas(a);
     kb_.sizes_.assign(kb_.categories_.size(), std::nullopt);
     for (const auto& z : sizes_) load_sizes(z);
-    kb_.counted_rooms_.assign(kb_.rooms_.size(), 0.0);
+    kb_.counted_rooms_.assign(kb_.rooms_.size(), std::nullopt);
     for (const auto& c : counted_rooms_) load_counted_rooms(c);
     kb_.counted_connections_.assign(kb_.rooms_.size() * kb_.rooms_.size(), 0.0);
     for (const auto& c : counted_connections_) load_counted_connections(c);
@@ -380,23 +380,32 @@ class KnowledgeBaseLoader {
                     kb_.adjacency_);
   }
 
+  // A mapping room_type -> value of `l` (key `key`, values described as `shape`) into `out`, by
+  // room type; `read(value node, "key.room")` checks and converts one value.
+  template <typename T, typename Read>
+  void load_by_room(const Located& l, const std::string& key, const std::string& shape, std::vector<std::optional<T>>& out,
+                    Read read) {
+    if (!l.node.IsMap()) fail(l.file, l.node, key + ": expected a mapping room_type -> " + shape);
+    for (const auto& kv : l.node) {
+      const std::string name = scalar(l.file, kv.first, key);
+      auto& value = out[room_index(l.file, kv.first, name, key + ": unknown room type \"" + name + "\"")];
+      if (value) fail(l.file, kv.first, key + "." + name + ": listed twice");
+      value = read(kv.second, key + "." + name);
+    }
+  }
+
   // Rooms of each type counted in annotated homes: room type -> a count >= 0.
   void load_counted_rooms(const Located& l) {
-    if (!l.node.IsMap()) fail(l.file, l.node, "counted_rooms: expected a mapping room_type -> count");
-    for (const auto& kv : l.node) {
-      const std::string name = scalar(l.file, kv.first, "counted_rooms");
-      const std::size_t r = room_index(l.file, kv.first, name, "counted_rooms: unknown room type \"" + name + "\"");
-      if (!counted_rooms_listed_.insert(r).second) fail(l.file, kv.first, "counted_rooms." + name + ": listed twice");
+    load_by_room(l, "counted_rooms", "count", kb_.counted_rooms_, [&](const YAML::Node& v, const std::string& field) {
       double count = 0;
       try {
-        count = kv.second.as<double>();
+        count = v.as<double>();
       } catch (const YAML::Exception&) {
-        fail(l.file, kv.second, "counted_rooms." + name + ": expected a number");
+        fail(l.file, v, field + ": expected a number");
       }
-      if (!std::isfinite(count) || count < 0)
-        fail(l.file, kv.second, "counted_rooms." + name + ": must be a finite count >= 0, got " + kv.second.Scalar());
-      kb_.counted_rooms_[r] = count;
-    }
+      if (!std::isfinite(count) || count < 0) fail(l.file, v, field + ": must be a finite count >= 0, got " + v.Scalar());
+      return count;
+    });
   }
 
   // Connections counted between rooms of two types in annotated homes (a type may connect to its own).
@@ -407,13 +416,9 @@ class KnowledgeBaseLoader {
 
   // Typical floor areas: room type -> [small, large] in m², 0 < small < large.
   void load_areas(const Located& l) {
-    if (!l.node.IsMap()) fail(l.file, l.node, "areas: expected a mapping room_type -> [small, large] (m²)");
-    for (const auto& kv : l.node) {
-      const std::string name = scalar(l.file, kv.first, "areas");
-      auto& area = kb_.areas_[room_index(l.file, kv.first, name, "areas: unknown room type \"" + name + "\"")];
-      if (area) fail(l.file, kv.first, "areas." + name + ": listed twice");
-      area = typical_range(l.file, kv.second, "areas." + name, {"m²", kMaxRoomArea, true});
-    }
+    load_by_room(l, "areas", "[small, large] (m²)", kb_.areas_, [&](const YAML::Node& v, const std::string& field) {
+      return typical_range(l.file, v, field, {"m²", kMaxRoomArea, true});
+    });
   }
 
   // Typical dimensions: category -> {length, width, height: [small, large] in m, source}.
@@ -502,7 +507,6 @@ class KnowledgeBaseLoader {
   std::vector<Located> rooms_, objects_, coupling_, intents_, meaningless_, confusable_, modifiers_, adjacency_, areas_,
       counted_rooms_, counted_connections_,
       sizes_;
-  std::set<std::size_t> counted_rooms_listed_;  ///< room types `counted_rooms` has given a count
   std::set<std::string> explicit_;
 };
 

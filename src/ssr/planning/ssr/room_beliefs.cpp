@@ -32,6 +32,37 @@ std::shared_ptr<const reasoning::KnowledgeBase> required(std::shared_ptr<const r
   return kb;
 }
 
+/// Â with Â(a, b) = w(a, b) / Σ_b′ w(a, b′): the rows of the weights, normalised (dense n x n).
+template <typename Weight>
+std::vector<double> normalised_rows(std::size_t n, Weight w) {
+  std::vector<double> m(n * n, 0.0);
+  for (std::size_t a = 0; a < n; ++a) {
+    double row = 0;
+    for (std::size_t b = 0; b < n; ++b) row += m[a * n + b] = w(a, b);
+    for (std::size_t b = 0; b < n; ++b) m[a * n + b] /= row;
+  }
+  return m;
+}
+
+/// Σ D over the 8 neighbours of region (x, y) that have one (`next_door_of(x, y)`: a pointer to
+/// it, or null); none when no neighbour has.
+template <typename NextDoorOf>
+std::optional<std::vector<double>> neighbours_next_door(int x, int y, std::size_t n, NextDoorOf next_door_of) {
+  std::vector<double> sum(n, 0.0);
+  bool any = false;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const std::vector<double>* d = next_door_of(x + dx, y + dy);
+      if (!d) continue;
+      any = true;
+      for (std::size_t r = 0; r < n; ++r) sum[r] += (*d)[r];
+    }
+  }
+  if (!any) return std::nullopt;
+  return sum;
+}
+
 /// Adds a blob's log factors to a region's (empty: the first).
 void add_log_factor(std::vector<double>& sum, const std::vector<double>& f) {
   if (sum.empty()) sum.assign(f.size(), 0.0);
@@ -65,16 +96,11 @@ RoomModel::RoomModel(std::shared_ptr<const reasoning::KnowledgeBase> kb, const s
   target_rooms_ = kb_->categories()[target_].room_probability;
   const std::size_t n = target_rooms_.size();
   prior_.assign(n, 1.0 / static_cast<double>(n));
-  adjacency_.assign(n * n, 0.0);
   if (options_.counted_layout) {
     use_counted_layout();
     return;
   }
-  for (std::size_t a = 0; a < n; ++a) {
-    double row = 0;
-    for (std::size_t b = 0; b < n; ++b) row += adjacency_[a * n + b] = kb_->room_adjacency(a, b) + options_.adjacency_floor;
-    for (std::size_t b = 0; b < n; ++b) adjacency_[a * n + b] /= row;
-  }
+  adjacency_ = normalised_rows(n, [&](std::size_t a, std::size_t b) { return kb_->room_adjacency(a, b) + options_.adjacency_floor; });
 }
 
 void RoomModel::use_counted_layout() {
@@ -89,12 +115,7 @@ void RoomModel::use_counted_layout() {
   }
   // Â(a, b): of the rooms a room of type a connects to, the share of type b; a connection between
   // two rooms of one type has that type at both ends.
-  for (std::size_t a = 0; a < n; ++a) {
-    double row = 0;
-    for (std::size_t b = 0; b < n; ++b)
-      row += adjacency_[a * n + b] = kb_->counted_connections(a, b) * (a == b ? 2 : 1) + k;
-    for (std::size_t b = 0; b < n; ++b) adjacency_[a * n + b] /= row;
-  }
+  adjacency_ = normalised_rows(n, [&](std::size_t a, std::size_t b) { return kb_->counted_connections(a, b) * (a == b ? 2 : 1) + k; });
   for (std::size_t r = 0; r < n; ++r) prior_[r] = kb_->counted_rooms(r) + k;
   normalise(prior_);
 }
@@ -208,26 +229,22 @@ const std::vector<double>& RoomBeliefs::true_counts(const mapping::RegionIndex& 
 const RegionRoomBelief& RoomBeliefs::true_belief(const mapping::RegionIndex& r) const {
   const auto cached = true_beliefs_.find(r);
   if (cached != true_beliefs_.end()) return cached->second;
+  auto known = [](const std::vector<double>& counts) {
+    return std::any_of(counts.begin(), counts.end(), [](double c) { return c > 0; });
+  };
   RegionRoomBelief belief;
   belief.belief = true_counts(r);
-  const bool known = std::any_of(belief.belief.begin(), belief.belief.end(), [](double c) { return c > 0; });
-  if (!known && truth_next_door_) {
-    // As update() does with evidence: the mean of D(true mix) over the neighbours with a known type.
-    belief.belief = model_->prior();
-    std::vector<double> prior(model_->room_count(), 0.0);
-    bool any = false;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        std::vector<double> mix = true_counts({r.x + dx, r.y + dy});
-        if (std::none_of(mix.begin(), mix.end(), [](double c) { return c > 0; })) continue;
-        normalise(mix);
-        const auto d = model_->next_door(mix);
-        for (std::size_t q = 0; q < prior.size(); ++q) prior[q] += d[q];
-        any = true;
-      }
-    }
-    if (any) belief.belief = prior;
+  if (!known(belief.belief) && truth_next_door_) {
+    // As update() does with evidence: D of the true mix, over the neighbours with a known type.
+    std::vector<double> d;
+    const auto prior = neighbours_next_door(r.x, r.y, model_->room_count(), [&](int x, int y) -> const std::vector<double>* {
+      std::vector<double> mix = true_counts({x, y});
+      if (!known(mix)) return nullptr;
+      normalise(mix);
+      d = model_->next_door(mix);
+      return &d;
+    });
+    belief.belief = prior ? *prior : model_->prior();
   }
   normalise(belief.belief);
   belief.match = model_->match(belief.belief);
@@ -282,23 +299,16 @@ void RoomBeliefs::update(const SemanticIndex& cloud, const mapping::SubregionGri
       for (int dx = -1; dx <= 1; ++dx) touched.insert({key.first + dx, key.second + dy});
   const std::size_t n = model_->room_count();
   for (const auto& key : touched) {
-    std::vector<double> prior(n, 0.0);
-    int neighbours = 0;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const auto it = next_door.find({key.first + dx, key.second + dy});
-        if (it == next_door.end()) continue;
-        ++neighbours;
-        for (std::size_t r = 0; r < n; ++r) prior[r] += it->second[r];
-      }
-    }
+    const auto prior = neighbours_next_door(key.first, key.second, n, [&](int x, int y) -> const std::vector<double>* {
+      const auto it = next_door.find({x, y});
+      return it == next_door.end() ? nullptr : &it->second;
+    });
     RegionRoomBelief b;
     const auto own = evidence.find(key);
     b.labels = static_cast<int>(labels_of(key).size());
     b.belief = own == evidence.end() ? std::vector<double>(n, 1.0) : own->second;
-    if (neighbours > 0)
-      for (std::size_t r = 0; r < n; ++r) b.belief[r] *= prior[r];
+    if (prior)
+      for (std::size_t r = 0; r < n; ++r) b.belief[r] *= (*prior)[r];
     normalise(b.belief);
     b.match = model_->match(b.belief);
     beliefs_[{key.first, key.second}] = std::move(b);
